@@ -1,0 +1,29 @@
+# tldropt — trajectory optimiser for telescopic-rod spherical robots.
+# Layers are static libraries with one-way dependencies (see docs/architecture.md):
+#   core <- model <- ocp <- app <- cli ;  solver <- app ;  io <- app ;  plot <- app
+project('tldropt', 'c',
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 0.63',
+  default_options : ['c_std=c11', 'warning_level=2', 'buildtype=debugoptimized', 'b_ndebug=if-release'])
+
+cc = meson.get_compiler('c')
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', language : 'c')
+add_project_arguments('-DTLDR_VERSION="' + meson.project_version() + '"', language : 'c')
+
+m_dep = cc.find_library('m', required : true)
+ipopt_dep = dependency('ipopt')
+yaml_dep = dependency('yaml-0.1')
+
+# Debian ships no pkg-config files for SUNDIALS (see shared toolchain notes): find the libraries directly.
+sundials_dep = declare_dependency(dependencies : [
+  cc.find_library('sundials_cvodes', has_headers : ['cvodes/cvodes.h']),
+  cc.find_library('sundials_nvecserial', has_headers : ['nvector/nvector_serial.h']),
+  cc.find_library('sundials_sunmatrixdense', has_headers : ['sunmatrix/sunmatrix_dense.h']),
+  cc.find_library('sundials_sunlinsoldense', has_headers : ['sunlinsol/sunlinsol_dense.h']),
+])
+
+inc = include_directories('src')
+
+subdir('src')
+subdir('tests')

@@ -1,0 +1,11 @@
+app_sources = files(
+  'solve.c',
+  'results.c',
+  # --- paper reproduction (paper work; edit only this block) ---
+  'paper.c',
+  # --- end paper block ---
+)
+app_lib = static_library('tldr_app', app_sources, include_directories : inc,
+  dependencies : [io_dep, model_dep, ocp_dep, solver_dep, plot_dep, sundials_dep])
+app_dep = declare_dependency(link_with : app_lib, include_directories : inc,
+  dependencies : [io_dep, model_dep, ocp_dep, solver_dep, plot_dep, sundials_dep])

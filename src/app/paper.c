@@ -1,0 +1,1 @@
+/* app/paper.c — placeholder: to be written (owned by paper-work). */

@@ -1,0 +1,109 @@
+/* Result files of a solve: schedule.csv (values at the collocation points) and summary.json. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "app/solve.h"
+#include "core/atomic_file.h"
+
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') fprintf(f, "\\%c", c);
+        else if (c < 0x20) fprintf(f, "\\u%04x", c);
+        else fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+/* JSON has no NaN/Inf: write null instead. */
+static void json_number(FILE *f, double v)
+{
+    if (isfinite(v)) fprintf(f, "%.10g", v);
+    else fputs("null", f);
+}
+
+static void write_schedule(FILE *f, const tldr_solve_report *rep)
+{
+    const tldr_model *m = &rep->model;
+    fprintf(f, "t [s],phase");
+    for (int i = 0; i < m->nx; i++) {
+        tldr_var_info v = m->ops->var_info(m, TLDR_VAR_STATE, i);
+        fprintf(f, ",%s [%s]", v.name, v.unit);
+    }
+    for (int i = 0; i < m->nu; i++) {
+        tldr_var_info v = m->ops->var_info(m, TLDR_VAR_CONTROL, i);
+        fprintf(f, ",%s [%s]", v.name, v.unit);
+    }
+    for (int i = 0; i < m->nc; i++) {
+        tldr_var_info v = m->ops->var_info(m, TLDR_VAR_OUTPUT, i);
+        fprintf(f, ",%s [%s]", v.name, v.unit);
+    }
+    fputc('\n', f);
+    const tldr_solution *s = &rep->solution;
+    for (int p = 0; p < s->nphases; p++) {
+        const tldr_phase_solution *ps = &s->phases[p];
+        for (int q = 0; q < ps->npoints; q++) {
+            fprintf(f, "%.9g,%d", ps->t[q], p);
+            for (int i = 0; i < ps->nx; i++) fprintf(f, ",%.9g", ps->x[(size_t)q * ps->nx + i]);
+            for (int i = 0; i < ps->nu; i++) fprintf(f, ",%.9g", ps->u[(size_t)q * ps->nu + i]);
+            for (int i = 0; i < ps->nc; i++) fprintf(f, ",%.9g", ps->c[(size_t)q * ps->nc + i]);
+            fputc('\n', f);
+        }
+    }
+}
+
+static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_report *rep)
+{
+    const tldr_solver_result *r = &rep->solver;
+    fprintf(f, "{\n  \"problem\": ");
+    json_string(f, p->name);
+    fprintf(f, ",\n  \"source\": ");
+    json_string(f, p->source_path);
+    fprintf(f, ",\n  \"tldropt_version\": ");
+    json_string(f, TLDR_VERSION);
+    fprintf(f, ",\n  \"status\": ");
+    json_string(f, r->status_name);
+    fprintf(f, ",\n  \"solver_message\": ");
+    json_string(f, tldr_solver_ipopt_message(r->ipopt_status));
+    fprintf(f, ",\n  \"model\": ");
+    json_string(f, tldr_model_kind_name(p->model));
+    fprintf(f, ",\n  \"task\": ");
+    json_string(f, tldr_task_type_name(p->task.type));
+    fprintf(f, ",\n  \"objective_kind\": ");
+    json_string(f, tldr_objective_kind_name(p->objective));
+    fprintf(f, ",\n  \"objective_unit\": ");
+    json_string(f, p->objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s");
+    fprintf(f, ",\n  \"objective\": ");
+    json_number(f, rep->solution.objective);
+    fprintf(f, ",\n  \"final_time\": ");
+    json_number(f, rep->solution.final_time_s);
+    fprintf(f, ",\n  \"transcription\": ");
+    json_string(f, tldr_transcription_kind_name(p->transcription.method));
+    fprintf(f, ",\n  \"intervals\": %d", p->transcription.intervals);
+    fprintf(f, ",\n  \"nlp_variables\": %d,\n  \"nlp_constraints\": %d", rep->n_variables, rep->n_constraints);
+    fprintf(f, ",\n  \"iterations\": %d", r->iterations);
+    fprintf(f, ",\n  \"solve_seconds\": ");
+    json_number(f, r->solve_seconds);
+    fprintf(f, "\n}\n");
+}
+
+tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_report *rep, const char *dir,
+                                   tldr_error *err)
+{
+    if (!rep->solved) return tldr_error_set(err, TLDR_ERR_INVALID, "results: nothing to write (not solved)");
+    tldr_status st = tldr_mkdir_p(dir, err);
+    if (st != TLDR_OK) return st;
+    char path_csv[4096], path_json[4096];
+    snprintf(path_csv, sizeof path_csv, "%s/schedule.csv", dir);
+    snprintf(path_json, sizeof path_json, "%s/summary.json", dir);
+    tldr_atomic_file csv, json;
+    if ((st = tldr_atomic_open(&csv, path_csv, err)) != TLDR_OK) return st;
+    if ((st = tldr_atomic_open(&json, path_json, err)) != TLDR_OK) { tldr_atomic_abort(&csv); return st; }
+    write_schedule(csv.fp, rep);
+    write_summary(json.fp, p, rep);
+    if ((st = tldr_atomic_commit(&csv, err)) != TLDR_OK) { tldr_atomic_abort(&json); return st; }
+    return tldr_atomic_commit(&json, err);
+}

@@ -1,0 +1,40 @@
+/* Orchestration of `tldropt solve`: problem -> task OCP -> Ipopt -> results files. */
+#ifndef TLDR_APP_SOLVE_H
+#define TLDR_APP_SOLVE_H
+
+#include <stdio.h>
+
+#include "io/problem.h"
+#include "model/model.h"
+#include "ocp/ocp.h"
+#include "solver/solver.h"
+
+typedef struct tldr_solve_options {
+    const char *outdir; /* NULL: results/<name> */
+    FILE *progress;     /* per-iteration progress lines (NULL: none) */
+} tldr_solve_options;
+
+/* What a solve produced; owns the model, the ocp and the solution. Free with tldr_solve_report_free. */
+typedef struct tldr_solve_report {
+    tldr_model model;
+    tldr_ocp *ocp;
+    tldr_solution solution; /* valid when solved */
+    tldr_solver_result solver;
+    int n_variables, n_constraints;
+    int solved; /* 1 when Ipopt converged */
+} tldr_solve_report;
+
+/* Builds the task's OCP from the problem (model, bounds, objective, scaling) into rep->model / rep->ocp. */
+tldr_status tldr_app_build_task(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
+
+/* Builds, solves and fills rep. TLDR_ERR_NOT_CONVERGED when Ipopt did not converge (rep->solver says why). */
+tldr_status tldr_app_solve(const tldr_problem *p, const tldr_solve_options *opt, tldr_solve_report *rep,
+                           tldr_error *err);
+
+/* Writes schedule.csv and summary.json into dir (created if needed), each atomically. */
+tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_report *rep, const char *dir,
+                                   tldr_error *err);
+
+void tldr_solve_report_free(tldr_solve_report *rep);
+
+#endif

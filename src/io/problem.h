@@ -1,0 +1,101 @@
+/* The problem description: everything a YAML problem file says, validated, with defaults filled in.
+ * SI units everywhere (m, kg, s, N, rad). The file format is documented in docs/problem-format.md. */
+#ifndef TLDR_IO_PROBLEM_H
+#define TLDR_IO_PROBLEM_H
+
+#include <stdio.h>
+
+#include "core/status.h"
+
+typedef enum tldr_task_type { TLDR_TASK_ROLL = 0 } tldr_task_type;
+
+typedef enum tldr_model_kind {
+    TLDR_MODEL_IDEAL_PUSH = 0 /* sphere rolling without slip, horizontal force at the centre */
+} tldr_model_kind;
+
+typedef enum tldr_objective_kind {
+    TLDR_OBJ_MIN_TIME = 0,  /* minimise final time (free), horizon = upper bound if given */
+    TLDR_OBJ_MIN_EFFORT = 1 /* minimise the integral of the squared actuator force at fixed horizon */
+} tldr_objective_kind;
+
+typedef enum tldr_transcription_kind {
+    TLDR_TRANS_TRAPEZOID = 0,
+    TLDR_TRANS_HERMITE_SIMPSON = 1
+} tldr_transcription_kind;
+
+typedef enum tldr_hessian_kind { TLDR_HESS_EXACT = 0, TLDR_HESS_LIMITED_MEMORY = 1 } tldr_hessian_kind;
+
+/* 1-based position of a key's value in the source file (0,0 when the value is a default). */
+typedef struct tldr_src_loc {
+    int line, col;
+} tldr_src_loc;
+
+typedef struct tldr_problem {
+    char source_path[4096]; /* the file it came from ("<string>" for parsed text) */
+    char name[128];         /* results/<name>/; [A-Za-z0-9._-], default: file basename without extension */
+
+    struct {
+        double radius_m;     /* robot.radius, required, > 0 */
+        double mass_kg;      /* robot.mass, required, > 0 */
+        double inertia_kgm2; /* robot.inertia about the centre, > 0; default 2/5 m r^2 (solid ball) */
+        int inertia_given;   /* 1 if the file set it */
+    } robot;
+
+    struct {
+        double gravity_mps2; /* world.gravity, > 0; default 9.81 */
+    } world;
+
+    struct {
+        tldr_task_type type;     /* task.type, required: roll */
+        double distance_m;       /* task.distance (roll), required, > 0: rest to rest */
+        tldr_src_loc distance_loc;
+    } task;
+
+    tldr_model_kind model; /* model, default ideal-push */
+
+    struct {
+        double max_force_N; /* limits.max_force, required, > 0 */
+        tldr_src_loc max_force_loc;
+    } limits;
+
+    tldr_objective_kind objective; /* objective, default min_time */
+    double horizon_s;              /* horizon: fixed final time for min_effort (required there), upper bound on the
+                                      final time for min_time (default 100 s there) */
+    int horizon_given;
+
+    struct {
+        tldr_transcription_kind method; /* transcription.method: trapezoid (default) | hermite-simpson */
+        int intervals;                  /* transcription.intervals, default 100, 1..100000 */
+    } transcription;
+
+    struct {
+        double tol;                 /* solver.tol, Ipopt's tol, default 1e-9, > 0 */
+        int max_iter;               /* solver.max_iter, default 3000, >= 0 */
+        int print_level;            /* solver.print_level, Ipopt's 0..12, default 0 */
+        double max_cpu_time_s;      /* solver.max_cpu_time, default 600, > 0 */
+        tldr_hessian_kind hessian;  /* solver.hessian: exact (default) | limited-memory */
+        int derivative_test;        /* solver.derivative_test: false (default) | true (Ipopt second-order test) */
+    } solver;
+} tldr_problem;
+
+/* Fills every field with its default; required fields are left NaN/zero so validation catches them. */
+void tldr_problem_defaults(tldr_problem *p);
+
+/* Loads and validates a problem file. On failure returns TLDR_ERR_INPUT (or TLDR_ERR_IO if it cannot be read) and
+ * err->msg is "FILE:LINE:COL: message" (1-based line and column of the offending key or value). */
+tldr_status tldr_problem_load(const char *path, tldr_problem *p, tldr_error *err);
+
+/* Same, from text in memory; display_name is used as FILE in messages. */
+tldr_status tldr_problem_parse_string(const char *text, const char *display_name, tldr_problem *p,
+                                      tldr_error *err);
+
+/* Writes the fully defaulted problem as YAML that loads back to the same struct, with units in comments. */
+void tldr_problem_print(FILE *out, const tldr_problem *p);
+
+/* Names used in the file format ("roll", "ideal-push", "min_time", "trapezoid", ...). */
+const char *tldr_task_type_name(tldr_task_type t);
+const char *tldr_model_kind_name(tldr_model_kind k);
+const char *tldr_objective_kind_name(tldr_objective_kind k);
+const char *tldr_transcription_kind_name(tldr_transcription_kind k);
+
+#endif

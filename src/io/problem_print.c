@@ -1,0 +1,133 @@
+/* Writes a tldr_problem as a problem file that loads back to the same values.
+ *
+ * Numbers use the shortest %.{1..17}g form that strtod reads back to the same double, so the output is both exact
+ * and readable (0.4, not 0.40000000000000002). Two values are derived defaults with a *_given flag: inertia
+ * (2/5 m r^2) and, for min_time, horizon (100 s). When the file did not set them they are printed as comments, so
+ * reloading recomputes them from the same inputs (same bits, same flag = 0) and an edited mass or radius still moves
+ * the inertia. Provenance fields (source_path, *_loc) describe the file read and are not printed. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/problem.h"
+#include "io/problem_names.h"
+
+#define COMMENT_COLUMN 28 /* comments start here (1-based), as in problems/roll.yaml */
+
+/* Shortest round-trip digits, in fixed notation for magnitudes 1e-5..1e17 ("1500", "0.4") and %g's exponent form
+ * outside ("1e-09"). */
+static void format_number(double x, char *buf, size_t size)
+{
+    if (isnan(x)) {
+        snprintf(buf, size, ".nan");
+        return;
+    }
+    if (isinf(x)) {
+        snprintf(buf, size, x > 0 ? ".inf" : "-.inf");
+        return;
+    }
+    int digits = 17;
+    for (int prec = 1; prec < 17; prec++) {
+        snprintf(buf, size, "%.*e", prec - 1, x);
+        if (strtod(buf, NULL) == x) {
+            digits = prec;
+            break;
+        }
+    }
+    snprintf(buf, size, "%.*e", digits - 1, x);
+    int exponent = atoi(strchr(buf, 'e') + 1);
+    if (exponent >= -5 && exponent < 17) {
+        int decimals = digits - 1 - exponent;
+        snprintf(buf, size, "%.*f", decimals > 0 ? decimals : 0, x);
+        if (strtod(buf, NULL) == x) return;
+    }
+    snprintf(buf, size, "%.*g", digits, x);
+}
+
+/* "<indent><key>: <value>" padded to the comment column, then "# comment" (comment may be NULL). A commented-out
+ * entry starts with "# " so it reads as a disabled line. */
+static void entry(FILE *out, int indent, int disabled, const char *key, const char *value, const char *comment)
+{
+    int n = fprintf(out, "%*s%s%s: %s", indent, "", disabled ? "# " : "", key, value);
+    if (comment) fprintf(out, "%*s# %s", n < COMMENT_COLUMN - 1 ? COMMENT_COLUMN - 1 - n : 1, "", comment);
+    fputc('\n', out);
+}
+
+static void number_entry(FILE *out, int indent, int disabled, const char *key, double x, const char *comment)
+{
+    char buf[64];
+    format_number(x, buf, sizeof buf);
+    entry(out, indent, disabled, key, buf, comment);
+}
+
+static void int_entry(FILE *out, int indent, const char *key, int v, const char *comment)
+{
+    char buf[24];
+    snprintf(buf, sizeof buf, "%d", v);
+    entry(out, indent, 0, key, buf, comment);
+}
+
+/* Double-quoted so that names like "1.5", "yes" or "-" stay strings; escapes keep odd bytes printable. */
+static void print_name(FILE *out, const char *name)
+{
+    fputs("name: \"", out);
+    for (const unsigned char *s = (const unsigned char *)name; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fprintf(out, "\\%c", *s);
+        else if (*s < 0x20 || *s == 0x7F)
+            fprintf(out, "\\x%02X", *s);
+        else
+            fputc(*s, out);
+    }
+    fputs("\"\n", out);
+}
+
+void tldr_problem_print(FILE *out, const tldr_problem *p)
+{
+    fputs("# tldropt problem with every default filled in; numbers are SI (m, kg, s, N).\n"
+          "# Commented-out entries are derived defaults: they follow the other values when those change.\n",
+          out);
+    print_name(out, p->name);
+
+    fputs("robot:\n", out);
+    number_entry(out, 2, 0, "radius", p->robot.radius_m, "m");
+    number_entry(out, 2, 0, "mass", p->robot.mass_kg, "kg");
+    double solid_ball = tldr_default_inertia(p->robot.mass_kg, p->robot.radius_m);
+    if (!p->robot.inertia_given && p->robot.inertia_kgm2 == solid_ball)
+        number_entry(out, 2, 1, "inertia", p->robot.inertia_kgm2,
+                     "kg m^2 about the centre; default 2/5 m r^2, follows mass and radius");
+    else
+        number_entry(out, 2, 0, "inertia", p->robot.inertia_kgm2, "kg m^2 about the centre");
+
+    fputs("world:\n", out);
+    number_entry(out, 2, 0, "gravity", p->world.gravity_mps2, "m/s^2");
+
+    fputs("task:\n", out);
+    entry(out, 2, 0, "type", tldr_task_type_name(p->task.type), NULL);
+    number_entry(out, 2, 0, "distance", p->task.distance_m, "m, rest to rest");
+
+    entry(out, 0, 0, "model", tldr_model_kind_name(p->model), NULL);
+
+    fputs("limits:\n", out);
+    number_entry(out, 2, 0, "max_force", p->limits.max_force_N, "N");
+
+    entry(out, 0, 0, "objective", tldr_objective_kind_name(p->objective), NULL);
+    int effort = p->objective == TLDR_OBJ_MIN_EFFORT;
+    const char *horizon_note = effort ? "s, fixed final time" : "s, upper bound on the final time";
+    if (!p->horizon_given && !effort && p->horizon_s == TLDR_DEFAULT_HORIZON_S)
+        number_entry(out, 0, 1, "horizon", p->horizon_s, "s, default upper bound on the final time");
+    else
+        number_entry(out, 0, 0, "horizon", p->horizon_s, horizon_note);
+
+    fputs("transcription:\n", out);
+    entry(out, 2, 0, "method", tldr_transcription_kind_name(p->transcription.method), NULL);
+    int_entry(out, 2, "intervals", p->transcription.intervals, NULL);
+
+    fputs("solver:\n", out);
+    number_entry(out, 2, 0, "tol", p->solver.tol, "Ipopt tol");
+    int_entry(out, 2, "max_iter", p->solver.max_iter, NULL);
+    int_entry(out, 2, "print_level", p->solver.print_level, "Ipopt, 0..12");
+    number_entry(out, 2, 0, "max_cpu_time", p->solver.max_cpu_time_s, "s");
+    entry(out, 2, 0, "hessian", tldr_hessian_kind_name(p->solver.hessian), NULL);
+    entry(out, 2, 0, "derivative_test", p->solver.derivative_test ? "true" : "false", NULL);
+}

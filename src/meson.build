@@ -1,0 +1,9 @@
+# One static library per layer; order follows the dependency direction.
+subdir('core')
+subdir('model')
+subdir('plot')
+subdir('io')
+subdir('ocp')
+subdir('solver')
+subdir('app')
+subdir('cli')

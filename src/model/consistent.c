@@ -1,0 +1,1 @@
+/* consistent.c — placeholder: to be written (owned by consistent-model-work). */

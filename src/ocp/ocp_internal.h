@@ -1,0 +1,61 @@
+/* Private to src/ocp/: the NLP layout of a built ocp and the transcription's coefficient tables. */
+#ifndef TLDR_OCP_INTERNAL_H
+#define TLDR_OCP_INTERNAL_H
+
+#include "ocp/ocp.h"
+
+/* A defect row set: row = sum_o alpha[o] x_{q+o}[i] + T sum_o gamma[o] f_{q+o}[i], q = stride * interval.
+ * gamma already includes the 1/N of h = T/N. */
+typedef struct defect_set {
+    double alpha[3], gamma[3];
+} defect_set;
+
+typedef struct phase_layout {
+    int nz, ny, npoints;
+    int stride, noffsets, nsets; /* trapezoid: 1, 2, 1; Hermite–Simpson: 2, 3, 2 */
+    defect_set sets[2];
+    double *beta;              /* npoints quadrature weights, sum 1 (integral = T sum beta_q L_q) */
+    int var_T;                 /* NLP index of the duration */
+    int var_z0;                /* NLP index of point 0's z; point q at var_z0 + q * nz */
+    int row_def0;              /* first defect row: interval k, set s, state i at row_def0 + (k*nsets + s)*nx + i */
+    int npath, *path_idx;      /* outputs bounded at every point */
+    int row_path0;             /* point q, path j at row_path0 + q * npath + j */
+    int nfinal, *final_idx;    /* outputs bounded at the final point only */
+    int row_final0;
+    unsigned char *jmask, *hmask; /* model masks */
+    int nhb, *hb_i, *hb_j;     /* Hessian block pattern within a point (lower triangle, i >= j) */
+    int nhc, *hc_j;            /* z columns coupled with T in the Hessian */
+    double *y, *J;             /* per point: model outputs (ny) and dense Jacobians (ny * nz), cached at x */
+    double *dynw;              /* per point: sum of lambda * gamma over defect rows, nx (Hessian scratch) */
+    double *H, *w, *v, *grad;  /* scratch: nz*nz, ny, nz, nz */
+} phase_layout;
+
+typedef struct ocp_link {
+    int to_phase, from_state, to_state;
+} ocp_link;
+
+struct tldr_ocp {
+    tldr_ocp_settings settings;
+    int nphases, cap_phases;
+    tldr_phase *phases;
+    phase_layout *lay;
+    int nlinks, cap_links;
+    ocp_link *links;
+    int built;
+    int n, m, row_link0;
+    double *x_lo, *x_hi, *g_lo, *g_hi, *x_scale, *g_scale;
+    int nnz_jac, *jac_row, *jac_col;
+    int nnz_hess, *hess_row, *hess_col;
+    double *x_cached; /* the x at which y and J were evaluated */
+    int have_y, have_J;
+};
+
+/* transcription.c */
+extern const tldr_nlp_ops tldr_ocp_nlp_ops;
+/* Fills the structure (values == NULL) or the values of the Jacobian, in one walk so both always agree. */
+void tldr_ocp_jac_walk(tldr_ocp *o, const double *x, int *row, int *col, double *values, int *count);
+void tldr_ocp_hess_structure(const tldr_ocp *o, int *row, int *col, int *count);
+/* Evaluates the model at every point of every phase (y, and J when want_jac) for NLP vector x. */
+tldr_status tldr_ocp_eval_points(tldr_ocp *o, const double *x, int new_x, int want_jac, tldr_error *err);
+
+#endif

@@ -1,0 +1,1 @@
+/* plot/svg.c — placeholder: to be written (owned by paper-work). */

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# CLI contract: exit codes, messages, and that a failed run writes nothing. TAP output.
+# Usage: test_cli.sh TLDROPT_EXE SOURCE_ROOT
+set -u
+exe=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+n=0
+fails=0
+ok() { n=$((n + 1)); if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fails=$((fails + 1)); fi; }
+
+"$exe" --help >"$tmp/help" 2>&1; rc=$?
+ok $(( rc != 0 )) "--help exits 0"
+grep -q "exit status" "$tmp/help"; ok $? "--help documents the exit codes"
+"$exe" --version | grep -q "^tldropt [0-9]"; ok $? "--version prints the version"
+"$exe" frobnicate >/dev/null 2>&1; rc=$?; ok $(( rc != 2 )) "unknown command exits 2 (got $rc)"
+"$exe" solve >/dev/null 2>&1; rc=$?; ok $(( rc != 2 )) "solve without FILE exits 2 (got $rc)"
+
+# A bad file: FILE:LINE:COL on stderr, exit 2, nothing written.
+cat >"$tmp/bad.yaml" <<'YAML'
+name: bad
+robot:
+  radius: 0.4
+  mass: -3
+  inertia: 1.6
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10.0
+YAML
+"$exe" solve "$tmp/bad.yaml" -o "$tmp/out-bad" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 2 )) "bad mass exits 2 (got $rc)"
+grep -q "bad.yaml:4:[0-9]*: .*mass" "$tmp/stderr"; ok $? "message is FILE:LINE:COL and names the key: $(head -c 200 "$tmp/stderr")"
+[ ! -e "$tmp/out-bad" ]; ok $? "a refused file writes nothing"
+
+"$exe" solve "$tmp/does-not-exist.yaml" >/dev/null 2>&1; rc=$?; ok $(( rc != 3 )) "missing file exits 3 (got $rc)"
+
+# check prints the defaulted problem, which loads back.
+"$exe" check "$root/problems/roll.yaml" >"$tmp/checked.yaml" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "check problems/roll.yaml exits 0 (got $rc)"
+grep -q "gravity" "$tmp/checked.yaml"; ok $? "check prints defaulted keys"
+"$exe" check "$tmp/checked.yaml" >/dev/null 2>&1; ok $? "check's output is itself a valid problem file"
+
+# A good solve writes both files atomically (no temporaries left).
+"$exe" solve "$root/problems/roll.yaml" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "solve problems/roll.yaml exits 0 (got $rc; $(head -c 300 "$tmp/stderr"))"
+[ -s "$tmp/out/schedule.csv" ] && [ -s "$tmp/out/summary.json" ]; ok $? "schedule.csv and summary.json written"
+head -1 "$tmp/out/schedule.csv" | grep -q "^t \[s\],phase,x \[m\],v \[m/s\],F \[N\]"; ok $? "CSV header has units"
+grep -q '"status": "solved"' "$tmp/out/summary.json"; ok $? "summary.json says solved"
+for key in objective final_time iterations intervals solve_seconds; do
+    grep -q "\"$key\": " "$tmp/out/summary.json"; ok $? "summary.json has $key"
+done
+[ -z "$(ls "$tmp/out" | grep tmp)" ]; ok $? "no temporary files left"
+rows=$(( $(wc -l <"$tmp/out/schedule.csv") - 1 )); ok $(( rows != 101 )) "101 schedule rows for N = 100 trapezoid (got $rows)"
+
+# A solve that cannot converge (max_iter 1) exits 1 and writes nothing.
+sed 's/^transcription:/solver:\n  max_iter: 1\ntranscription:/' "$root/problems/roll.yaml" >"$tmp/short.yaml"
+"$exe" solve "$tmp/short.yaml" -o "$tmp/out-short" >/dev/null 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 1 )) "iteration limit exits 1 (got $rc; $(head -c 200 "$tmp/stderr"))"
+[ ! -e "$tmp/out-short" ]; ok $? "a failed solve writes nothing"
+
+# An ipopt.opt in the working directory must not change results.
+mkdir "$tmp/cwd" && printf 'max_iter 0\ntol 1e-1\n' >"$tmp/cwd/ipopt.opt"
+(cd "$tmp/cwd" && "$exe" solve "$root/problems/roll.yaml" -o "$tmp/out-opt" >/dev/null 2>&1); rc=$?
+ok $(( rc != 0 )) "an ipopt.opt in the cwd is ignored (exit $rc)"
+a=$(grep '"objective"' "$tmp/out/summary.json"); b=$(grep '"objective"' "$tmp/out-opt/summary.json" 2>/dev/null)
+[ "$a" = "$b" ]; ok $? "same objective with and without ipopt.opt ($a / $b)"
+
+echo "1..$n"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,7 @@
+robot: &r
+  radius: 0.4
+  mass: 25
+task:
+  type: roll
+  distance: 1.0
+limits: *r

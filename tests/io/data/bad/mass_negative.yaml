@@ -1,0 +1,9 @@
+name: t
+robot:
+  radius: 0.4
+  mass: -3
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10.0

@@ -1,0 +1,8 @@
+name: t
+robot:
+  radius: 0.4
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10.0

@@ -1,0 +1,13 @@
+/* Small models with known optimal-control solutions, for the collocation regression suite. */
+#ifndef TLDR_TESTS_TOY_MODELS_H
+#define TLDR_TESTS_TOY_MODELS_H
+
+#include "model/model.h"
+
+/* x = (p, v), u = (a): p' = v, v' = a; outputs c = (a * v) (a nonlinear output to exercise Hessians). */
+tldr_status toy_double_integrator(tldr_model *m, tldr_error *err);
+
+/* x = (x, y, v), u = (theta): x' = v sin theta, y' = v cos theta, v' = g cos theta (y downward). */
+tldr_status toy_brachistochrone(tldr_model *m, double g, tldr_error *err);
+
+#endif
