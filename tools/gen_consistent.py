@@ -197,17 +197,19 @@ class Mode:
 # ---------------------------------------------------------------- C emission
 class Printer(C99CodePrinter):
     def _print_Pow(self, e):
-        b, x = e.base, e.exp
+        b, x = '(%s)' % self._print(e.base), e.exp   # always parenthesise the base
         if x == 2:
-            return '(%s*%s)' % (self._print(b), self._print(b))
+            return '(%s*%s)' % (b, b)
         if x == 3:
-            return '(%s*%s*%s)' % ((self._print(b),) * 3)
+            return '(%s*%s*%s)' % (b, b, b)
         if x == -1:
-            return '(1.0/%s)' % self._print(b)
+            return '(1.0/%s)' % b
         if x == -2:
-            return '(1.0/(%s*%s))' % (self._print(b), self._print(b))
+            return '(1.0/(%s*%s))' % (b, b)
+        if x == -3:
+            return '(1.0/(%s*%s*%s))' % (b, b, b)
         if x == sp.Rational(1, 2):
-            return 'sqrt(%s)' % self._print(b)
+            return 'sqrt%s' % b
         return super()._print_Pow(e)
 
 

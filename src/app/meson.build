@@ -1,8 +1,10 @@
 app_sources = files(
   'solve.c',
   'results.c',
+  'plots.c',
   # --- paper reproduction (paper work; edit only this block) ---
   'paper.c',
+  'paper_figures.c',
   # --- end paper block ---
 )
 app_lib = static_library('tldr_app', app_sources, include_directories : inc,

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "app/solve.h"
+#include "app/plots.h"
 #include "core/atomic_file.h"
 
 static void json_string(FILE *f, const char *s)
@@ -105,5 +106,11 @@ tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_repor
     write_schedule(csv.fp, rep);
     write_summary(json.fp, p, rep);
     if ((st = tldr_atomic_commit(&csv, err)) != TLDR_OK) { tldr_atomic_abort(&json); return st; }
-    return tldr_atomic_commit(&json, err);
+    if ((st = tldr_atomic_commit(&json, err)) != TLDR_OK) return st;
+    char path_svg[4096], title[256];
+    snprintf(path_svg, sizeof path_svg, "%s/schedule.svg", dir);
+    snprintf(title, sizeof title, "%s: %s, %s, objective %.6g %s", p->name, tldr_model_kind_name(p->model),
+             tldr_objective_kind_name(p->objective), rep->solution.objective,
+             p->objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s");
+    return tldr_app_plot_schedule(rep, title, path_svg, err);
 }

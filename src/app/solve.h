@@ -31,7 +31,7 @@ tldr_status tldr_app_build_task(const tldr_problem *p, tldr_solve_report *rep, t
 tldr_status tldr_app_solve(const tldr_problem *p, const tldr_solve_options *opt, tldr_solve_report *rep,
                            tldr_error *err);
 
-/* Writes schedule.csv and summary.json into dir (created if needed), each atomically. */
+/* Writes schedule.csv, summary.json and schedule.svg into dir (created if needed), each atomically. */
 tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_report *rep, const char *dir,
                                    tldr_error *err);
 

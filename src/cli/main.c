@@ -14,7 +14,7 @@ static const char *usage_text =
     "commands:\n"
     "  solve FILE [-o DIR] [--progress]\n"
     "                 solve the problem in FILE (YAML, SI units; see docs/problem-format.md) and write\n"
-    "                 schedule.csv and summary.json into DIR (default results/<name>/). --progress prints one\n"
+    "                 schedule.csv, summary.json and schedule.svg into DIR (default results/<name>/). --progress prints one\n"
     "                 line per Ipopt iteration on stderr.\n"
     "  check FILE     validate FILE and print the fully defaulted problem, with units\n"
     "  paper [-o DIR] reproduce the seed paper's numbers (printed vs corrected equations) and write its\n"
@@ -112,7 +112,7 @@ static int cmd_solve(int argc, char **argv)
            rep.solver.status_name, rep.solution.objective, p.objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s",
            rep.solution.final_time_s, rep.solver.iterations, rep.solver.solve_seconds, p.transcription.intervals,
            tldr_transcription_kind_name(p.transcription.method));
-    printf("wrote %s/schedule.csv, %s/summary.json\n", dir, dir);
+    printf("wrote %s/schedule.csv, %s/summary.json, %s/schedule.svg\n", dir, dir, dir);
     tldr_solve_report_free(&rep);
     return 0;
 }

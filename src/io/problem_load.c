@@ -162,7 +162,7 @@ static tldr_status load_transcription(const pv_ctx *c, const yt_node *key, const
 static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
     static const char *const keys[] = {"tol", "max_iter", "print_level", "max_cpu_time", "hessian",
-                                       "derivative_test"};
+                                       "derivative_test", "linear_solver"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "solver", keys, COUNT(keys)));
@@ -180,7 +180,12 @@ static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_nod
             TRY(pv_enum(c, kn, v, path, &tldr_hessian_kind_names, NULL, &hessian));
             p->solver.hessian = (tldr_hessian_kind)hessian;
             break;
-        default: TRY(pv_bool(c, kn, v, path, &p->solver.derivative_test)); break;
+        case 5: TRY(pv_bool(c, kn, v, path, &p->solver.derivative_test)); break;
+        default: {
+            int only_mumps;
+            TRY(pv_enum(c, kn, v, path, &tldr_linear_solver_names, NULL, &only_mumps));
+            break;
+        }
         }
     }
     return TLDR_OK;

@@ -7,6 +7,8 @@ static const char *const planned_models[] = {"consistent", "paper", "paper-corre
 static const char *const objectives[] = {"min_time", "min_effort"};
 static const char *const transcriptions[] = {"trapezoid", "hermite-simpson"};
 static const char *const hessians[] = {"exact", "limited-memory"};
+/* Debian's Ipopt has only MUMPS; ma27/ma57/pardiso fail and ma97 aborts the process, so only mumps is accepted. */
+static const char *const linear_solvers[] = {"mumps"};
 
 #define TABLE(a) {a, sizeof a / sizeof a[0]}
 const name_table tldr_task_type_names = TABLE(task_types);
@@ -15,6 +17,7 @@ const name_table tldr_planned_model_names = TABLE(planned_models);
 const name_table tldr_objective_kind_names = TABLE(objectives);
 const name_table tldr_transcription_kind_names = TABLE(transcriptions);
 const name_table tldr_hessian_kind_names = TABLE(hessians);
+const name_table tldr_linear_solver_names = TABLE(linear_solvers);
 
 static const char *lookup(const name_table *t, int value)
 {

@@ -17,6 +17,7 @@ extern const name_table tldr_model_kind_names;
 extern const name_table tldr_objective_kind_names;
 extern const name_table tldr_transcription_kind_names;
 extern const name_table tldr_hessian_kind_names;
+extern const name_table tldr_linear_solver_names;
 
 /* Models the format knows about but this version cannot solve yet: accepted by no key, named in messages. */
 extern const name_table tldr_planned_model_names;

@@ -130,4 +130,5 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
     number_entry(out, 2, 0, "max_cpu_time", p->solver.max_cpu_time_s, "s");
     entry(out, 2, 0, "hessian", tldr_hessian_kind_name(p->solver.hessian), NULL);
     entry(out, 2, 0, "derivative_test", p->solver.derivative_test ? "true" : "false", NULL);
+    entry(out, 2, 0, "linear_solver", "mumps", "the only one Debian's Ipopt has");
 }

@@ -114,8 +114,8 @@ tldr_status tldr_paper_ff2(const tldr_paper_params *p, double zeta, double F_p, 
 tldr_status tldr_paper_u7_a_direct(const tldr_paper_params *p, double zeta, double F_p, double *a,
                                    tldr_error *err);
 
-/* (u-8) τ_fe = F_f' r_m + F_e · lever, lever = cos ζ / r_m as printed (units: m⁻¹, so "τ" is in N; E7) or
- * r_m / cos ζ corrected [N m]. Domain for the corrected lever: |ζ| < π/2. */
+/* (u-8) τ_fe = F_f' r_m + F_e · lever, lever = cos ζ / r_m as printed (units m⁻¹, so that term is in N/m, not
+ * N m; E7) or r_m / cos ζ corrected [N m]. Domain for the corrected lever: |ζ| < π/2. */
 tldr_status tldr_paper_u8_tau_fe(const tldr_paper_params *p, tldr_paper_variant v, double zeta, double F_p,
                                  double *tau, tldr_error *err);
 
@@ -171,7 +171,8 @@ tldr_status tldr_paper_u16_a_rotation(const tldr_paper_params *p, tldr_paper_var
 tldr_status tldr_paper_leverage(const tldr_paper_params *p, tldr_paper_variant v, double zeta,
                                 tldr_paper_accel *acc, tldr_error *err);
 
-/* Eq:evaluatePositiveALeverage  1 when 0 <= a_h of Eq:AandOmegaWFinalLeverage, else 0. */
+/* Eq:evaluatePositiveALeverage  1 when 0 <= a_h of Eq:AandOmegaWFinalLeverage, else 0.
+ * (eq:y0PositiveTranslatioLeverage and (u-17) are tldr_paper_test_positive_a at mu = 0 and mu = 1.) */
 tldr_status tldr_paper_leverage_forward(const tldr_paper_params *p, tldr_paper_variant v, double zeta,
                                         int *forward, tldr_error *err);
 

@@ -74,7 +74,8 @@ typedef enum {
     TLDR_SVG_LEGEND_TOP_LEFT,
     TLDR_SVG_LEGEND_BOTTOM_RIGHT,
     TLDR_SVG_LEGEND_BOTTOM_LEFT,
-    TLDR_SVG_LEGEND_NONE
+    TLDR_SVG_LEGEND_NONE,
+    TLDR_SVG_LEGEND_OUTSIDE_RIGHT /* beside the plot area, which narrows to make room */
 } tldr_svg_legend_pos;
 
 /* Style of a series or reference line. color NULL = next colour of the chart's palette; width 0 = 2 px;

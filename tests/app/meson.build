@@ -4,3 +4,7 @@ test('solve_roll', executable('test_solve_roll', 'test_solve_roll.c', include_di
   dependencies : [app_dep]), args : [meson.project_source_root() / 'problems'], protocol : 'tap', suite : 'app',
   timeout : 120)
 # --- end lead block ---
+# --- paper work: `tldropt paper` and the SVG writer (edit only this block) ---
+test('paper_cmd', executable('test_paper_cmd', 'test_paper_cmd.c', include_directories : test_inc,
+  dependencies : [app_dep]), protocol : 'tap', suite : 'model-paper')
+# --- end paper block ---

@@ -2,12 +2,13 @@
 # CLI contract: exit codes, messages, and that a failed run writes nothing. TAP output.
 # Usage: test_cli.sh TLDROPT_EXE SOURCE_ROOT
 set -u
-exe=$1
+exe=$(realpath "$1")
 root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 n=0
 fails=0
+msg() { head -c 200 "$1" | tr '\n' ' '; }
 ok() { n=$((n + 1)); if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fails=$((fails + 1)); fi; }
 
 "$exe" --help >"$tmp/help" 2>&1; rc=$?
@@ -32,7 +33,7 @@ limits:
 YAML
 "$exe" solve "$tmp/bad.yaml" -o "$tmp/out-bad" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
 ok $(( rc != 2 )) "bad mass exits 2 (got $rc)"
-grep -q "bad.yaml:4:[0-9]*: .*mass" "$tmp/stderr"; ok $? "message is FILE:LINE:COL and names the key: $(head -c 200 "$tmp/stderr")"
+grep -q "bad.yaml:4:[0-9]*: .*mass" "$tmp/stderr"; ok $? "message is FILE:LINE:COL and names the key: $(msg "$tmp/stderr")"
 [ ! -e "$tmp/out-bad" ]; ok $? "a refused file writes nothing"
 
 "$exe" solve "$tmp/does-not-exist.yaml" >/dev/null 2>&1; rc=$?; ok $(( rc != 3 )) "missing file exits 3 (got $rc)"
@@ -45,8 +46,9 @@ grep -q "gravity" "$tmp/checked.yaml"; ok $? "check prints defaulted keys"
 
 # A good solve writes both files atomically (no temporaries left).
 "$exe" solve "$root/problems/roll.yaml" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
-ok $(( rc != 0 )) "solve problems/roll.yaml exits 0 (got $rc; $(head -c 300 "$tmp/stderr"))"
+ok $(( rc != 0 )) "solve problems/roll.yaml exits 0 (got $rc; $(msg "$tmp/stderr"))"
 [ -s "$tmp/out/schedule.csv" ] && [ -s "$tmp/out/summary.json" ]; ok $? "schedule.csv and summary.json written"
+grep -q "</svg>" "$tmp/out/schedule.svg"; ok $? "schedule.svg written and complete"
 head -1 "$tmp/out/schedule.csv" | grep -q "^t \[s\],phase,x \[m\],v \[m/s\],F \[N\]"; ok $? "CSV header has units"
 grep -q '"status": "solved"' "$tmp/out/summary.json"; ok $? "summary.json says solved"
 for key in objective final_time iterations intervals solve_seconds; do
@@ -58,7 +60,7 @@ rows=$(( $(wc -l <"$tmp/out/schedule.csv") - 1 )); ok $(( rows != 101 )) "101 sc
 # A solve that cannot converge (max_iter 1) exits 1 and writes nothing.
 sed 's/^transcription:/solver:\n  max_iter: 1\ntranscription:/' "$root/problems/roll.yaml" >"$tmp/short.yaml"
 "$exe" solve "$tmp/short.yaml" -o "$tmp/out-short" >/dev/null 2>"$tmp/stderr"; rc=$?
-ok $(( rc != 1 )) "iteration limit exits 1 (got $rc; $(head -c 200 "$tmp/stderr"))"
+ok $(( rc != 1 )) "iteration limit exits 1 (got $rc; $(msg "$tmp/stderr"))"
 [ ! -e "$tmp/out-short" ]; ok $? "a failed solve writes nothing"
 
 # An ipopt.opt in the working directory must not change results.

@@ -59,6 +59,7 @@ static const bad_case cases[] = {
     {"method_typo.yaml", 11, 11, "unknown transcription.method \"hermite_simpson\" (did you mean "
                                  "\"hermite-simpson\"?); accepted: trapezoid, hermite-simpson"},
     {"hessian_bad.yaml", 11, 12, "unknown solver.hessian \"bfgs\"; accepted: exact, limited-memory"},
+    {"linear_solver.yaml", 11, 18, "unknown solver.linear_solver \"ma97\"; accepted: mumps"},
     {"objective_typo.yaml", 10, 12, "unknown objective \"min-time\" (did you mean \"min_time\"?); accepted: min_time, "
                                     "min_effort"},
     {"task_type.yaml", 6, 9, "unknown task.type \"climb\"; accepted: roll"},
@@ -142,7 +143,8 @@ static void check_string_errors(void)
          "mem:3:9: robot.mass must be a number in kg (got 25 kg; write the number only, in kg)"},
         {"robot: {radius: 0.4, mass: 25, Mass: 3}\n",
          "mem:1:32: unknown key robot.Mass (did you mean \"mass\"?); accepted keys in robot: radius, mass, inertia"},
-        {"model: |\n  ideal-push\n", "mem:1:8: unknown model \"ideal-push\\x0A\" (did you mean \"ideal-push\"?)"},
+        {"model: |\n  ideal-push\n", "mem:1:8: unknown model \"ideal-push\\x0A\" (did you mean \"ideal-push\"?); "
+                                  "accepted: ideal-push (consistent, paper, paper-corrected will come in a later version)"},
         {"solver: {derivative_test: 1}\n", "mem:1:27: solver.derivative_test must be true or false (got 1)"},
         {"{robot: 1}: 2\n", "mem:1:1: keys in the top level must be plain words (got a mapping as a key)"},
         {"name: \"a\\0b\"\n", "mem:1:7: name \"a\\x00b\" contains a NUL character"},

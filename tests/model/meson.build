@@ -1,7 +1,25 @@
 # tests for src/model
 # --- core model tests (lead) ---
+test('ideal_push', executable('test_ideal_push', 'test_ideal_push.c', include_directories : test_inc,
+  dependencies : [model_dep]), protocol : 'tap', suite : 'model')
 # --- end core block ---
 # --- paper work tests (edit only this block) ---
+test('geometry', executable('test_geometry', 'test_geometry.c', include_directories : test_inc,
+  dependencies : [model_dep]), protocol : 'tap', suite : 'model-paper')
+test('paper', executable('test_paper', 'test_paper.c', include_directories : test_inc,
+  dependencies : [model_dep]), protocol : 'tap', suite : 'model-paper')
 # --- end paper block ---
 # --- consistent-model tests (edit only this block) ---
+foreach t : ['fd']
+  test('consistent_' + t,
+    executable('test_consistent_' + t, 'test_consistent_' + t + '.c',
+      dependencies : [model_dep, m_dep], include_directories : test_inc),
+    protocol : 'tap', suite : 'model-consistent', timeout : 60)
+endforeach
+foreach t : ['physics', 'relations']
+  test('consistent_' + t,
+    executable('test_consistent_' + t, 'test_consistent_' + t + '.c',
+      dependencies : [model_dep, sundials_dep, m_dep], include_directories : test_inc),
+    protocol : 'tap', suite : 'model-consistent', timeout : 60)
+endforeach
 # --- end consistent block ---

@@ -84,7 +84,7 @@ void harness_study_run(harness_setup setup, void *ctx, tldr_transcription tr, co
         out->err[i] = fabs(r.objective - exact);
         out->iterations[i] = r.iterations;
         out->solve_s[i] = r.solve_s;
-        out->order[i] = i > 0 ? log2(out->err[i - 1] / out->err[i]) : NAN;
+        out->order[i] = i > 0 && out->err[i] > 0 && out->err[i - 1] > 0 ? log2(out->err[i - 1] / out->err[i]) : NAN;
         out->all_ok &= r.ok;
         tap_diag("%s %s N=%3d: J = %.12f  err = %.3e  order = %5.2f  iters = %3d  ipopt %.3f s", label,
                  harness_tr_name(tr), N[i], r.objective, out->err[i], out->order[i], r.iterations, r.solve_s);

@@ -27,6 +27,12 @@ const char *harness_tr_name(tldr_transcription tr);
 int harness_solve(harness_setup setup, void *ctx, tldr_transcription tr, int N, int derivative_test, harness_run *r);
 void harness_run_free(harness_run *r);
 
+/* Ipopt's bound_relax_factor (default 1e-8, not changed by src/solver/): before the solve every finite bound b of a
+ * variable that is not fixed is loosened by 1e-8 * max(1, |b|), in unscaled units. Where a bound is active the
+ * NLP's optimum therefore moves by dJ_opt/db * 1e-8 * max(1, |b|); the tests that reach the exact discrete optimum
+ * compare against the optimum of the relaxed problem. */
+#define HARNESS_BOUND_RELAX 1e-8
+
 enum { HARNESS_MAX_STUDY = 8 };
 
 /* A convergence study: err[i] = |objective(N[i]) - exact|, order[i] = log2(err[i-1] / err[i]) (i >= 1; the N are

@@ -1,4 +1,11 @@
-# tests for src/ocp (known-optima suite)
-toy_models_lib = static_library('toy_models', 'toy_models.c', dependencies : [model_dep])
-test('block_move', executable('test_block_move', 'test_block_move.c', link_with : toy_models_lib,
-  include_directories : test_inc, dependencies : [ocp_dep, solver_dep]), protocol : 'tap', suite : 'ocp')
+# tests for src/ocp (known-optima suite, docs/ocp.md). Each program is one problem under both transcriptions.
+ocp_test_support = static_library('ocp_test_support', 'toy_models.c', 'harness.c', 'problems.c',
+  include_directories : test_inc, dependencies : [ocp_dep, solver_dep, m_dep])
+foreach t : ['block_move', 'interpolant', 'bryson_denham', 'min_time', 'two_phase', 'brachistochrone', 'ideal_push']
+  test(t, executable('test_' + t, 'test_' + t + '.c', link_with : ocp_test_support,
+    include_directories : test_inc, dependencies : [ocp_dep, solver_dep, m_dep]),
+    protocol : 'tap', suite : 'ocp', timeout : 60)
+endforeach
+# --- lead: the NLP's exact derivatives vs finite differences (both transcriptions, linked phases) ---
+test('nlp_derivatives', executable('test_nlp_derivatives', 'test_nlp_derivatives.c', link_with : ocp_test_support,
+  include_directories : test_inc, dependencies : [ocp_dep]), protocol : 'tap', suite : 'ocp')

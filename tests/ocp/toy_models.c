@@ -53,6 +53,28 @@ tldr_status toy_double_integrator(tldr_model *m, tldr_error *err)
     return TLDR_OK;
 }
 
+/* The same model with the output Hessian scaled by *(double *)data: a known-wrong second derivative. */
+static tldr_status di_bad_hess(const tldr_model *m, const double *x, const double *u, const double *w, double *H,
+                               tldr_error *e)
+{
+    tldr_status st = di_hess(m, x, u, w, H, e);
+    H[1 * 3 + 2] *= *(const double *)m->data;
+    H[2 * 3 + 1] *= *(const double *)m->data;
+    return st;
+}
+static void di_free(tldr_model *m) { free(m->data); }
+static const tldr_model_ops di_bad_ops = {"double-integrator-bad-hessian", di_info, di_eval, di_jac, di_bad_hess,
+                                          di_jmask, di_hmask, di_free};
+
+tldr_status toy_double_integrator_bad_hessian(tldr_model *m, double factor, tldr_error *err)
+{
+    double *d = malloc(sizeof *d);
+    if (!d) return tldr_error_set(err, TLDR_ERR_NOMEM, "toy double integrator: out of memory");
+    *d = factor;
+    *m = (tldr_model){.ops = &di_bad_ops, .data = d, .nx = 2, .nu = 1, .nc = 1};
+    return TLDR_OK;
+}
+
 /* ---- brachistochrone ---- */
 static tldr_var_info br_info(const tldr_model *m, tldr_var_kind k, int i)
 {

@@ -7,6 +7,10 @@
 /* x = (p, v), u = (a): p' = v, v' = a; outputs c = (a * v) (a nonlinear output to exercise Hessians). */
 tldr_status toy_double_integrator(tldr_model *m, tldr_error *err);
 
+/* The double integrator with its output Hessian multiplied by factor (1 = correct): lets the suite show that the
+ * derivative test it relies on does catch a wrong second derivative. */
+tldr_status toy_double_integrator_bad_hessian(tldr_model *m, double factor, tldr_error *err);
+
 /* x = (x, y, v), u = (theta): x' = v sin theta, y' = v cos theta, v' = g cos theta (y downward). */
 tldr_status toy_brachistochrone(tldr_model *m, double g, tldr_error *err);
 

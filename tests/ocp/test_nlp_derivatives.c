@@ -1,0 +1,163 @@
+/* The transcription's exact derivatives against central finite differences of the NLP itself, at random points:
+ * constraint Jacobian (from eval_g), objective gradient (from eval_f) and Lagrangian Hessian (from the gradient and
+ * Jacobian). Covers both transcriptions, two linked phases with free durations, Lagrange terms on states,
+ * controls and nonlinear outputs (linear and quadratic weights), path rows and final-point rows.
+ * Entries outside the declared sparsity must vanish in the finite differences. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ocp/ocp.h"
+#include "tap.h"
+#include "toy_models.h"
+
+static unsigned long long rng_state = 88172645463325252ULL;
+static double urand(double lo, double hi) /* xorshift64: deterministic across runs */
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 7;
+    rng_state ^= rng_state << 17;
+    return lo + (hi - lo) * (double)(rng_state >> 11) / 9007199254740992.0;
+}
+
+static double rel_err(double exact, double fd) { return fabs(exact - fd) / fmax(1.0, fabs(fd)); }
+
+typedef struct check { double jac, grad, hess, outside; } check;
+
+static check fd_check(tldr_nlp *nlp)
+{
+    const int n = nlp->n, m = nlp->m;
+    double *x = malloc(sizeof(double) * n), *xp = malloc(sizeof(double) * n), *lam = malloc(sizeof(double) * m);
+    double *gp = malloc(sizeof(double) * m), *gm = malloc(sizeof(double) * m);
+    double *J = malloc(sizeof(double) * nlp->nnz_jac), *Jp = malloc(sizeof(double) * nlp->nnz_jac);
+    double *Jm = malloc(sizeof(double) * nlp->nnz_jac), *grad = malloc(sizeof(double) * n);
+    double *gradp = malloc(sizeof(double) * n), *gradm = malloc(sizeof(double) * n);
+    double *H = malloc(sizeof(double) * nlp->nnz_hess);
+    double *Jd = calloc((size_t)m * n, sizeof(double)), *Hd = calloc((size_t)n * n, sizeof(double));
+    unsigned char *Jpat = calloc((size_t)m * n, 1), *Hpat = calloc((size_t)n * n, 1);
+    tldr_error err;
+    check c = {0, 0, 0, 0};
+    for (int i = 0; i < n; i++) {
+        double lo = isfinite(nlp->x_lo[i]) ? nlp->x_lo[i] : -2, hi = isfinite(nlp->x_hi[i]) ? nlp->x_hi[i] : 2;
+        if (hi - lo > 4) hi = lo + 4;
+        x[i] = lo == hi ? lo : urand(lo, hi);
+        if (lo == 0 && hi > 0) x[i] = urand(0.5, 2.0); /* durations */
+    }
+    for (int r = 0; r < m; r++) lam[r] = urand(-2, 2);
+    const double sigma = urand(0.5, 2);
+    const tldr_nlp_ops *o = nlp->ops;
+    o->eval_jac_g(nlp->ctx, x, 1, J, &err);
+    o->eval_grad_f(nlp->ctx, x, 0, grad, &err);
+    o->eval_h(nlp->ctx, x, 0, sigma, lam, 1, H, &err);
+    for (int k = 0; k < nlp->nnz_jac; k++) {
+        Jd[(size_t)nlp->jac_row[k] * n + nlp->jac_col[k]] += J[k];
+        Jpat[(size_t)nlp->jac_row[k] * n + nlp->jac_col[k]] = 1;
+    }
+    for (int k = 0; k < nlp->nnz_hess; k++) {
+        int i = nlp->hess_row[k], j = nlp->hess_col[k];
+        if (i < j) { c.outside = fmax(c.outside, 1e300); continue; } /* must be lower triangle */
+        Hd[(size_t)i * n + j] += H[k];
+        if (i != j) Hd[(size_t)j * n + i] += H[k];
+        Hpat[(size_t)i * n + j] = Hpat[(size_t)j * n + i] = 1;
+    }
+    for (int j = 0; j < n; j++) {
+        const double h = 1e-6 * fmax(1.0, fabs(x[j]));
+        double fp, fm;
+        memcpy(xp, x, sizeof(double) * n);
+        xp[j] = x[j] + h;
+        o->eval_f(nlp->ctx, xp, 1, &fp, &err);
+        o->eval_g(nlp->ctx, xp, 0, gp, &err);
+        o->eval_grad_f(nlp->ctx, xp, 0, gradp, &err);
+        o->eval_jac_g(nlp->ctx, xp, 0, Jp, &err);
+        xp[j] = x[j] - h;
+        o->eval_f(nlp->ctx, xp, 1, &fm, &err);
+        o->eval_g(nlp->ctx, xp, 0, gm, &err);
+        o->eval_grad_f(nlp->ctx, xp, 0, gradm, &err);
+        o->eval_jac_g(nlp->ctx, xp, 0, Jm, &err);
+        c.grad = fmax(c.grad, rel_err(grad[j], (fp - fm) / (2 * h)));
+        for (int r = 0; r < m; r++) {
+            double fd = (gp[r] - gm[r]) / (2 * h);
+            if (Jpat[(size_t)r * n + j]) c.jac = fmax(c.jac, rel_err(Jd[(size_t)r * n + j], fd));
+            else c.outside = fmax(c.outside, fabs(fd));
+        }
+        /* column j of the Hessian of sigma f + lam . g, from gradients */
+        double *col = calloc((size_t)n, sizeof(double));
+        for (int i = 0; i < n; i++) col[i] = sigma * (gradp[i] - gradm[i]) / (2 * h);
+        for (int k = 0; k < nlp->nnz_jac; k++)
+            col[nlp->jac_col[k]] += lam[nlp->jac_row[k]] * (Jp[k] - Jm[k]) / (2 * h);
+        for (int i = 0; i < n; i++) {
+            if (Hpat[(size_t)i * n + j]) c.hess = fmax(c.hess, rel_err(Hd[(size_t)i * n + j], col[i]));
+            else c.outside = fmax(c.outside, fabs(col[i]));
+        }
+        free(col);
+    }
+    free(x); free(xp); free(lam); free(gp); free(gm); free(J); free(Jp); free(Jm); free(grad); free(gradp);
+    free(gradm); free(H); free(Jd); free(Hd); free(Jpat); free(Hpat);
+    return c;
+}
+
+static void run(tldr_transcription tr)
+{
+    const char *name = tr == TLDR_TRAPEZOID ? "trapezoid" : "hermite-simpson";
+    tldr_model di, br;
+    tldr_error err = {0};
+    toy_double_integrator(&di, &err);
+    toy_brachistochrone(&br, 10.0, &err);
+    tldr_ocp_settings s;
+    tldr_ocp_settings_default(&s);
+    s.transcription = tr;
+    tldr_ocp *o;
+    tldr_phase *a, *b, *c;
+    tldr_ocp_create(&o, &s, &err);
+    tldr_ocp_add_phase(o, &di, 4, &a, &err);
+    tldr_ocp_add_phase(o, &di, 3, &b, &err);
+    a->duration_lo_s = 0; a->duration_hi_s = 10; a->mayer_duration = 0.7;
+    b->duration_lo_s = 0; b->duration_hi_s = 10;
+    a->x0_lo[0] = a->x0_hi[0] = 0;
+    a->lag_quad[2] = 1.3;                    /* u^2 */
+    a->lag_lin[3] = 0.4; a->lag_quad[3] = 0.8; /* output a v, linear and quadratic */
+    a->lag_lin[1] = -0.2;                    /* state v, linear */
+    a->c_lo[0] = -5; a->c_hi[0] = 5;         /* path row on a v */
+    b->lag_quad[3] = 2.0;
+    b->lag_quad[0] = 0.5;                    /* state p, quadratic */
+    b->cf_lo[0] = -1; b->cf_hi[0] = 1;       /* final-point row */
+    tldr_ocp_link_all(o, 1, &err);
+    tldr_ocp *o2;
+    tldr_phase *p2;
+    tldr_ocp_create(&o2, &s, &err);
+    tldr_ocp_add_phase(o2, &br, 5, &c, &err);
+    c->duration_lo_s = 0; c->duration_hi_s = 5; c->mayer_duration = 1;
+    c->lag_quad[3] = 0.3;
+    (void)p2;
+    tap_ok(tldr_ocp_build(o, &err) == TLDR_OK && tldr_ocp_build(o2, &err) == TLDR_OK, "%s: build (%s)", name, err.msg);
+    tldr_nlp nlp;
+    const tldr_ocp *which[2] = {o, o2};
+    const char *what[2] = {"two linked double-integrator phases", "brachistochrone"};
+    for (int w = 0; w < 2; w++) {
+        tldr_ocp_nlp((tldr_ocp *)which[w], &nlp, &err);
+        check worst = {0, 0, 0, 0};
+        for (int trial = 0; trial < 20; trial++) {
+            check k = fd_check(&nlp);
+            worst.jac = fmax(worst.jac, k.jac); worst.grad = fmax(worst.grad, k.grad);
+            worst.hess = fmax(worst.hess, k.hess); worst.outside = fmax(worst.outside, k.outside);
+        }
+        tap_diag("%s, %s: n = %d, m = %d, nnz jac %d, nnz hess %d", name, what[w], nlp.n, nlp.m, nlp.nnz_jac,
+                 nlp.nnz_hess);
+        tap_ok(worst.jac < 1e-6, "%s, %s: Jacobian vs FD, worst error %.2e (20 random points)", name, what[w], worst.jac);
+        tap_ok(worst.grad < 1e-6, "%s, %s: gradient vs FD, worst error %.2e", name, what[w], worst.grad);
+        tap_ok(worst.hess < 1e-6, "%s, %s: Hessian vs FD, worst error %.2e", name, what[w], worst.hess);
+        tap_ok(worst.outside < 1e-6, "%s, %s: FD outside the sparsity pattern, worst %.2e", name, what[w], worst.outside);
+    }
+    tldr_ocp_free(o);
+    tldr_ocp_free(o2);
+    tldr_model_destroy(&di);
+    tldr_model_destroy(&br);
+}
+
+int main(void)
+{
+    run(TLDR_TRAPEZOID);
+    run(TLDR_HERMITE_SIMPSON);
+    return tap_done();
+}
