@@ -1,5 +1,7 @@
 app_sources = files(
   'solve.c',
+  'task_roll_ideal.c',
+  'task_roll_rods.c',
   'results.c',
   'plots.c',
   # --- paper reproduction (paper work; edit only this block) ---

@@ -14,10 +14,25 @@ typedef struct tldr_solve_options {
     FILE *progress;     /* per-iteration progress lines (NULL: none) */
 } tldr_solve_options;
 
-/* What a solve produced; owns the model, the ocp and the solution. Free with tldr_solve_report_free. */
+#define TLDR_MAX_RELAXED 256
+#define TLDR_MAX_HOMOTOPY 16
+
+/* An output whose upper bound is relaxed to eps * scale during the homotopy (e.g. lambda_i gap_i <= eps M g r). */
+typedef struct tldr_relaxed_output {
+    int phase, output;
+    double scale;
+} tldr_relaxed_output;
+
+/* What a solve produced; owns the models, the ocp and the solution. Free with tldr_solve_report_free. */
 typedef struct tldr_solve_report {
-    tldr_model model;
+    tldr_model model;        /* the model the phase uses (may wrap `physics`) */
+    tldr_model physics;      /* the wrapped physics model when `model` is a wrapper, else unused */
     tldr_ocp *ocp;
+    int nrelaxed;
+    tldr_relaxed_output relaxed[TLDR_MAX_RELAXED];
+    int nsteps;                         /* homotopy steps (0: a single solve) */
+    double eps[TLDR_MAX_HOMOTOPY];      /* relaxation per step */
+    int step_iterations[TLDR_MAX_HOMOTOPY];
     tldr_solution solution; /* valid when solved */
     tldr_solver_result solver;
     int n_variables, n_constraints;

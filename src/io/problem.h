@@ -10,12 +10,13 @@
 typedef enum tldr_task_type { TLDR_TASK_ROLL = 0 } tldr_task_type;
 
 typedef enum tldr_model_kind {
-    TLDR_MODEL_IDEAL_PUSH = 0 /* sphere rolling without slip, horizontal force at the centre */
+    TLDR_MODEL_IDEAL_PUSH = 0, /* sphere rolling without slip, horizontal force at the centre */
+    TLDR_MODEL_CONSISTENT = 1  /* planar rigid body with K telescopic rods and contact forces (docs/model-consistent.md) */
 } tldr_model_kind;
 
 typedef enum tldr_objective_kind {
     TLDR_OBJ_MIN_TIME = 0,  /* minimise final time (free), horizon = upper bound if given */
-    TLDR_OBJ_MIN_EFFORT = 1 /* minimise the integral of the squared actuator force at fixed horizon */
+    TLDR_OBJ_MIN_EFFORT = 1 /* minimise the integral of the squared actuator force(s) at fixed horizon */
 } tldr_objective_kind;
 
 typedef enum tldr_transcription_kind {
@@ -39,22 +40,42 @@ typedef struct tldr_problem {
         double mass_kg;      /* robot.mass, required, > 0 */
         double inertia_kgm2; /* robot.inertia about the centre, > 0; default 2/5 m r^2 (solid ball) */
         int inertia_given;   /* 1 if the file set it */
+        struct {
+            int given;              /* 1 if robot.rods is present (then model defaults to consistent) */
+            int count;              /* robot.rods.count K, 1..32, default 10 */
+            double phase_rad;       /* robot.rods.phase: body angle of rod 0 from the downward vertical, default 0 */
+            double moving_mass_kg;  /* robot.rods.moving_mass m_r >= 0, default 0.1 */
+            double mass_radius_m;   /* robot.rods.mass_radius rho_0 >= 0 (centre to moving mass at l = 0), default r */
+            int mass_radius_given;
+            double stroke_m;        /* robot.rods.stroke l_max > 0, required with rods */
+            double max_speed_mps;   /* robot.rods.max_speed > 0, default 0.1 */
+            double max_force_N;     /* robot.rods.max_force > 0, required with rods */
+            tldr_src_loc max_force_loc, stroke_loc;
+        } rods;
     } robot;
 
     struct {
         double gravity_mps2; /* world.gravity, > 0; default 9.81 */
+        struct {
+            double sphere; /* world.friction.sphere mu_s >= 0 (sphere-ground), default 0.5 */
+            double tip;    /* world.friction.tip mu_t >= 0 (rod tip-ground), default 0.5 */
+        } friction;
     } world;
 
     struct {
         tldr_task_type type;     /* task.type, required: roll */
-        double distance_m;       /* task.distance (roll), required, > 0: rest to rest */
+        double distance_m;       /* task.distance (roll) > 0 [m]; one of distance / target_roll is required */
         tldr_src_loc distance_loc;
+        double target_roll_rad;  /* task.target_roll > 0 [rad]; with rods, the roll angle to reach (= distance / r) */
+        int target_roll_given;
+        int end_at_rest;         /* task.end_at_rest: true (default) = end with zero roll and rod rates */
+        int leverage_only;       /* task.leverage_only: true = no rod may touch the ground (roll by shifting mass) */
     } task;
 
     tldr_model_kind model; /* model, default ideal-push */
 
     struct {
-        double max_force_N; /* limits.max_force, required, > 0 */
+        double max_force_N; /* limits.max_force > 0 [N], required for ideal-push (rods use robot.rods.max_force) */
         tldr_src_loc max_force_loc;
     } limits;
 
@@ -62,6 +83,14 @@ typedef struct tldr_problem {
     double horizon_s;              /* horizon: fixed final time for min_effort (required there), upper bound on the
                                       final time for min_time (default 100 s there) */
     int horizon_given;
+    double regularization;         /* regularization >= 0: weight of the rod-acceleration term added to the objective,
+                                      w * (objective unit) * integral of sum (ldd_i / a_ref)^2 dt / t_ref, see
+                                      docs/problem-format.md; default 1e-3 */
+
+    struct {
+        double eps_start; /* contact.eps_start: first relaxation of lambda_i gap_i <= eps M g r, default 1e-1 */
+        double eps_final; /* contact.eps_final: last relaxation (decades from start to final), default 1e-6 */
+    } contact;
 
     struct {
         tldr_transcription_kind method; /* transcription.method: trapezoid (default) | hermite-simpson */

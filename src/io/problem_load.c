@@ -34,6 +34,20 @@ void tldr_problem_defaults(tldr_problem *p)
     p->robot.mass_kg = NAN;
     p->robot.inertia_kgm2 = NAN; /* becomes 2/5 m r^2 once mass and radius are known */
     p->world.gravity_mps2 = DEFAULT_GRAVITY_MPS2;
+    p->world.friction.sphere = 0.5;
+    p->world.friction.tip = 0.5;
+    p->robot.rods.count = 10;
+    p->robot.rods.phase_rad = 0.0;
+    p->robot.rods.moving_mass_kg = 0.1;
+    p->robot.rods.mass_radius_m = NAN; /* defaults to the radius */
+    p->robot.rods.stroke_m = NAN;
+    p->robot.rods.max_speed_mps = 0.1;
+    p->robot.rods.max_force_N = NAN;
+    p->task.target_roll_rad = NAN;
+    p->task.end_at_rest = 1;
+    p->regularization = 1e-4;
+    p->contact.eps_start = 1e-2;
+    p->contact.eps_final = 1e-6;
     p->task.type = TLDR_TASK_ROLL;
     p->task.distance_m = NAN;
     p->model = TLDR_MODEL_IDEAL_PUSH;
@@ -59,9 +73,45 @@ static tldr_status missing(const pv_ctx *c, const yt_node *parent_key, const cha
     return pv_fail(c, parent_key->line, parent_key->col, "missing required key %s (%s)", path, what);
 }
 
+static tldr_status load_rods(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
+{
+    static const char *const keys[] = {"count", "phase", "moving_mass", "mass_radius", "stroke", "max_speed",
+                                       "max_force"};
+    const yt_node *seen[PV_MAX_KEYS] = {0};
+    char path[PV_PATH_LEN];
+    TRY(pv_section(c, key, map, "robot.rods", keys, COUNT(keys)));
+    p->robot.rods.given = 1;
+    for (size_t i = 0; i < map->n / 2; i++) {
+        size_t k;
+        TRY(pv_key(c, map, i, "robot.rods", keys, COUNT(keys), seen, &k, path));
+        const yt_node *v = map->items[2 * i + 1], *kn = map->items[2 * i];
+        switch (k) {
+        case 0: TRY(pv_int(c, kn, v, path, 1, 32, &p->robot.rods.count)); break;
+        case 1: TRY(pv_number(c, kn, v, path, "rad", &p->robot.rods.phase_rad)); break;
+        case 2: TRY(pv_nonnegative(c, kn, v, path, "kg", &p->robot.rods.moving_mass_kg)); break;
+        case 3:
+            TRY(pv_nonnegative(c, kn, v, path, "m", &p->robot.rods.mass_radius_m));
+            p->robot.rods.mass_radius_given = 1;
+            break;
+        case 4:
+            TRY(pv_positive(c, kn, v, path, "m", &p->robot.rods.stroke_m));
+            p->robot.rods.stroke_loc = loc_of(v);
+            break;
+        case 5: TRY(pv_positive(c, kn, v, path, "m/s", &p->robot.rods.max_speed_mps)); break;
+        default:
+            TRY(pv_positive(c, kn, v, path, "N", &p->robot.rods.max_force_N));
+            p->robot.rods.max_force_loc = loc_of(v);
+            break;
+        }
+    }
+    if (!seen[4]) return missing(c, key, "robot.rods.stroke", "rod stroke l_max in m");
+    if (!seen[6]) return missing(c, key, "robot.rods.max_force", "actuator force bound in N");
+    return TLDR_OK;
+}
+
 static tldr_status load_robot(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"radius", "mass", "inertia"};
+    static const char *const keys[] = {"radius", "mass", "inertia", "rods"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "robot", keys, COUNT(keys)));
@@ -72,10 +122,11 @@ static tldr_status load_robot(const pv_ctx *c, const yt_node *key, const yt_node
         switch (k) {
         case 0: TRY(pv_positive(c, kn, v, path, "m", &p->robot.radius_m)); break;
         case 1: TRY(pv_positive(c, kn, v, path, "kg", &p->robot.mass_kg)); break;
-        default:
+        case 2:
             TRY(pv_positive(c, kn, v, path, "kg m^2", &p->robot.inertia_kgm2));
             p->robot.inertia_given = 1;
             break;
+        default: TRY(load_rods(c, kn, v, p)); break;
         }
     }
     if (!seen[0]) return missing(c, key, "robot.radius", "sphere radius in m");
@@ -83,23 +134,39 @@ static tldr_status load_robot(const pv_ctx *c, const yt_node *key, const yt_node
     return TLDR_OK;
 }
 
+static tldr_status load_friction(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
+{
+    static const char *const keys[] = {"sphere", "tip"};
+    const yt_node *seen[PV_MAX_KEYS] = {0};
+    char path[PV_PATH_LEN];
+    TRY(pv_section(c, key, map, "world.friction", keys, COUNT(keys)));
+    for (size_t i = 0; i < map->n / 2; i++) {
+        size_t k;
+        TRY(pv_key(c, map, i, "world.friction", keys, COUNT(keys), seen, &k, path));
+        double *dst = k == 0 ? &p->world.friction.sphere : &p->world.friction.tip;
+        TRY(pv_nonnegative(c, map->items[2 * i], map->items[2 * i + 1], path, NULL, dst));
+    }
+    return TLDR_OK;
+}
+
 static tldr_status load_world(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"gravity"};
+    static const char *const keys[] = {"gravity", "friction"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "world", keys, COUNT(keys)));
     for (size_t i = 0; i < map->n / 2; i++) {
         size_t k;
         TRY(pv_key(c, map, i, "world", keys, COUNT(keys), seen, &k, path));
-        TRY(pv_positive(c, map->items[2 * i], map->items[2 * i + 1], path, "m/s^2", &p->world.gravity_mps2));
+        if (k == 0) TRY(pv_positive(c, map->items[2 * i], map->items[2 * i + 1], path, "m/s^2", &p->world.gravity_mps2));
+        else TRY(load_friction(c, map->items[2 * i], map->items[2 * i + 1], p));
     }
     return TLDR_OK;
 }
 
 static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"type", "distance"};
+    static const char *const keys[] = {"type", "distance", "target_roll", "end_at_rest", "leverage_only"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "task", keys, COUNT(keys)));
@@ -107,17 +174,29 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
         size_t k;
         TRY(pv_key(c, map, i, "task", keys, COUNT(keys), seen, &k, path));
         const yt_node *v = map->items[2 * i + 1], *kn = map->items[2 * i];
-        if (k == 0) {
-            int type;
+        int type;
+        switch (k) {
+        case 0:
             TRY(pv_enum(c, kn, v, path, &tldr_task_type_names, NULL, &type));
             p->task.type = (tldr_task_type)type;
-        } else {
+            break;
+        case 1:
             TRY(pv_positive(c, kn, v, path, "m", &p->task.distance_m));
             p->task.distance_loc = loc_of(v);
+            break;
+        case 2:
+            TRY(pv_positive(c, kn, v, path, "rad", &p->task.target_roll_rad));
+            p->task.target_roll_given = 1;
+            break;
+        case 3: TRY(pv_bool(c, kn, v, path, &p->task.end_at_rest)); break;
+        default: TRY(pv_bool(c, kn, v, path, &p->task.leverage_only)); break;
         }
     }
     if (!seen[0]) return missing(c, key, "task.type", "accepted: roll");
-    if (!seen[1]) return missing(c, key, "task.distance", "rest-to-rest distance in m");
+    if (!seen[1] && !seen[2]) return missing(c, key, "task.distance or task.target_roll", "m or rad");
+    if (seen[1] && seen[2])
+        return pv_fail(c, seen[2]->line, seen[2]->col,
+                       "task.target_roll and task.distance both given; give one (distance = target_roll * radius)");
     return TLDR_OK;
 }
 
@@ -191,10 +270,37 @@ static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_nod
     return TLDR_OK;
 }
 
-enum top_key { K_NAME, K_ROBOT, K_WORLD, K_TASK, K_MODEL, K_LIMITS, K_OBJECTIVE, K_HORIZON, K_TRANSCRIPTION, K_SOLVER };
+static tldr_status load_contact(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
+{
+    static const char *const keys[] = {"eps_start", "eps_final"};
+    const yt_node *seen[PV_MAX_KEYS] = {0};
+    char path[PV_PATH_LEN];
+    TRY(pv_section(c, key, map, "contact", keys, COUNT(keys)));
+    for (size_t i = 0; i < map->n / 2; i++) {
+        size_t k;
+        TRY(pv_key(c, map, i, "contact", keys, COUNT(keys), seen, &k, path));
+        TRY(pv_positive(c, map->items[2 * i], map->items[2 * i + 1], path, NULL,
+                        k == 0 ? &p->contact.eps_start : &p->contact.eps_final));
+    }
+    if (p->contact.eps_final > p->contact.eps_start) {
+        const yt_node *at = seen[1] ? seen[1] : key;
+        return pv_fail(c, at->line, at->col, "contact.eps_final (%g) must not exceed contact.eps_start (%g)",
+                       p->contact.eps_final, p->contact.eps_start);
+    }
+    if (p->contact.eps_start / p->contact.eps_final > 1e15) {
+        return pv_fail(c, key->line, key->col, "contact: more than 15 decades from eps_start to eps_final");
+    }
+    return TLDR_OK;
+}
 
-static const char *const top_keys[] = {"name",   "robot",     "world",   "task",          "model",
-                                       "limits", "objective", "horizon", "transcription", "solver"};
+enum top_key {
+    K_NAME, K_ROBOT, K_WORLD, K_TASK, K_MODEL, K_LIMITS, K_OBJECTIVE, K_HORIZON, K_TRANSCRIPTION, K_SOLVER,
+    K_REGULARIZATION, K_CONTACT
+};
+
+static const char *const top_keys[] = {"name",   "robot",     "world",   "task",          "model",  "limits",
+                                       "objective", "horizon", "transcription", "solver", "regularization",
+                                       "contact"};
 
 static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, const yt_node *v, const char *path,
                                  tldr_problem *p)
@@ -220,6 +326,8 @@ static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, c
         return TLDR_OK;
     case K_TRANSCRIPTION: return load_transcription(c, kn, v, p);
     case K_SOLVER: return load_solver(c, kn, v, p);
+    case K_REGULARIZATION: return pv_nonnegative(c, kn, v, path, NULL, &p->regularization);
+    case K_CONTACT: return load_contact(c, kn, v, p);
     }
     return TLDR_OK;
 }
@@ -262,7 +370,25 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
     }
     if (!seen[K_ROBOT]) return pv_fail(c, doc_line, doc_col, "missing required section robot (radius, mass)");
     if (!seen[K_TASK]) return pv_fail(c, doc_line, doc_col, "missing required section task (type, distance)");
-    if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
+    if (!seen[K_MODEL] && p->robot.rods.given) p->model = TLDR_MODEL_CONSISTENT;
+    const yt_node *model_key = seen[K_MODEL] ? seen[K_MODEL] : seen[K_ROBOT];
+    if (p->model == TLDR_MODEL_CONSISTENT) {
+        if (!p->robot.rods.given)
+            return pv_fail(c, model_key->line, model_key->col,
+                           "model consistent needs robot.rods (count, stroke, max_force, ...)");
+        if (seen[K_LIMITS])
+            return pv_fail(c, seen[K_LIMITS]->line, seen[K_LIMITS]->col,
+                           "limits.max_force is for model ideal-push; with rods use robot.rods.max_force");
+        if (!p->robot.rods.mass_radius_given) p->robot.rods.mass_radius_m = p->robot.radius_m;
+    } else {
+        if (p->robot.rods.given)
+            return pv_fail(c, model_key->line, model_key->col,
+                           "model ideal-push has no rods: remove robot.rods or use model consistent");
+        if (p->task.leverage_only)
+            return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col,
+                           "task.leverage_only needs rods (model consistent)");
+        if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
+    }
 
     if (p->objective == TLDR_OBJ_MIN_EFFORT && !p->horizon_given) {
         const yt_node *v = NULL;

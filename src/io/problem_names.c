@@ -2,8 +2,8 @@
 #include "io/problem_names.h"
 
 static const char *const task_types[] = {"roll"};
-static const char *const models[] = {"ideal-push"};
-static const char *const planned_models[] = {"consistent", "paper", "paper-corrected"};
+static const char *const models[] = {"ideal-push", "consistent"};
+static const char *const planned_models[] = {"paper", "paper-corrected"};
 static const char *const objectives[] = {"min_time", "min_effort"};
 static const char *const transcriptions[] = {"trapezoid", "hermite-simpson"};
 static const char *const hessians[] = {"exact", "limited-memory"};

@@ -98,18 +98,43 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
                      "kg m^2 about the centre; default 2/5 m r^2, follows mass and radius");
     else
         number_entry(out, 2, 0, "inertia", p->robot.inertia_kgm2, "kg m^2 about the centre");
+    if (p->robot.rods.given) {
+        fputs("  rods:\n", out);
+        int_entry(out, 4, "count", p->robot.rods.count, "rods on the rolling great circle");
+        number_entry(out, 4, 0, "phase", p->robot.rods.phase_rad, "rad, body angle of rod 0 from the downward vertical");
+        number_entry(out, 4, 0, "moving_mass", p->robot.rods.moving_mass_kg, "kg per rod");
+        if (!p->robot.rods.mass_radius_given && p->robot.rods.mass_radius_m == p->robot.radius_m)
+            number_entry(out, 4, 1, "mass_radius", p->robot.rods.mass_radius_m,
+                         "m, centre to moving mass at l = 0; default: the radius");
+        else
+            number_entry(out, 4, 0, "mass_radius", p->robot.rods.mass_radius_m, "m, centre to moving mass at l = 0");
+        number_entry(out, 4, 0, "stroke", p->robot.rods.stroke_m, "m");
+        number_entry(out, 4, 0, "max_speed", p->robot.rods.max_speed_mps, "m/s");
+        number_entry(out, 4, 0, "max_force", p->robot.rods.max_force_N, "N");
+    }
 
     fputs("world:\n", out);
     number_entry(out, 2, 0, "gravity", p->world.gravity_mps2, "m/s^2");
+    fputs("  friction:\n", out);
+    number_entry(out, 4, 0, "sphere", p->world.friction.sphere, "sphere-ground coefficient");
+    number_entry(out, 4, 0, "tip", p->world.friction.tip, "rod tip-ground coefficient");
 
     fputs("task:\n", out);
     entry(out, 2, 0, "type", tldr_task_type_name(p->task.type), NULL);
-    number_entry(out, 2, 0, "distance", p->task.distance_m, "m, rest to rest");
+    if (p->task.target_roll_given)
+        number_entry(out, 2, 0, "target_roll", p->task.target_roll_rad, "rad");
+    else
+        number_entry(out, 2, 0, "distance", p->task.distance_m, "m");
+    entry(out, 2, 0, "end_at_rest", p->task.end_at_rest ? "true" : "false", NULL);
+    if (p->robot.rods.given)
+        entry(out, 2, 0, "leverage_only", p->task.leverage_only ? "true" : "false", "true: no rod touches the ground");
 
     entry(out, 0, 0, "model", tldr_model_kind_name(p->model), NULL);
 
-    fputs("limits:\n", out);
-    number_entry(out, 2, 0, "max_force", p->limits.max_force_N, "N");
+    if (!p->robot.rods.given) {
+        fputs("limits:\n", out);
+        number_entry(out, 2, 0, "max_force", p->limits.max_force_N, "N");
+    }
 
     entry(out, 0, 0, "objective", tldr_objective_kind_name(p->objective), NULL);
     int effort = p->objective == TLDR_OBJ_MIN_EFFORT;
@@ -118,6 +143,13 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         number_entry(out, 0, 1, "horizon", p->horizon_s, "s, default upper bound on the final time");
     else
         number_entry(out, 0, 0, "horizon", p->horizon_s, horizon_note);
+
+    if (p->robot.rods.given) {
+        number_entry(out, 0, 0, "regularization", p->regularization, "weight of the rod-acceleration term");
+        fputs("contact:\n", out);
+        number_entry(out, 2, 0, "eps_start", p->contact.eps_start, "first complementarity relaxation");
+        number_entry(out, 2, 0, "eps_final", p->contact.eps_final, "last one (decade steps)");
+    }
 
     fputs("transcription:\n", out);
     entry(out, 2, 0, "method", tldr_transcription_kind_name(p->transcription.method), NULL);

@@ -216,6 +216,18 @@ tldr_status pv_positive(const pv_ctx *c, const yt_node *key, const yt_node *valu
                    got);
 }
 
+tldr_status pv_nonnegative(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
+                           const char *unit, double *out)
+{
+    tldr_status st = pv_number(c, key, value, path, unit, out);
+    if (st != TLDR_OK) return st;
+    if (*out >= 0) return TLDR_OK;
+    char got[300];
+    describe(value, got, sizeof got);
+    return pv_fail(c, value->line, value->col, "%s must be >= 0%s%s (got %s)", path, unit ? " " : "", unit ? unit : "",
+                   got);
+}
+
 tldr_status pv_int(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path, int lo, int hi,
                    int *out)
 {

@@ -43,6 +43,10 @@ tldr_status pv_number(const pv_ctx *c, const yt_node *key, const yt_node *value,
 tldr_status pv_positive(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
                         const char *unit, double *out);
 
+/* Finite number >= 0. */
+tldr_status pv_nonnegative(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
+                           const char *unit, double *out);
+
 /* Decimal integer in lo..hi (hi == INT_MAX means no upper bound). */
 tldr_status pv_int(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path, int lo, int hi,
                    int *out);

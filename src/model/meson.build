@@ -2,9 +2,11 @@ model_sources = files(
   'model.c',
   'fdcheck.c',
   'ideal_push.c',
+  'product_outputs.c',
   # --- geometry and paper-faithful models (paper work; edit only this block) ---
   'geometry.c',
   'paper.c',
+  'paper_model.c',
   # --- end paper block ---
   # --- consistent rigid-body model (consistent-model work; edit only this block) ---
   'consistent.c',

@@ -30,6 +30,7 @@ void tldr_solver_settings_default(tldr_solver_settings *s)
     s->max_cpu_time_s = 600.0;
     s->print_level = 0;
     s->derivative_test_tol = 1e-5;
+    s->warm_mu_init = 1e-4;
 }
 
 const char *tldr_solver_ipopt_message(int st)
@@ -167,7 +168,7 @@ static int set_options(IpoptProblem p, const tldr_solver_settings *s, int has_sc
         ok &= AddIpoptStrOption(p, "warm_start_init_point", "yes");
         ok &= AddIpoptNumOption(p, "warm_start_bound_push", 1e-9);
         ok &= AddIpoptNumOption(p, "warm_start_mult_bound_push", 1e-9);
-        ok &= AddIpoptNumOption(p, "mu_init", 1e-6);
+        ok &= AddIpoptNumOption(p, "mu_init", s->warm_mu_init);
     }
     if (deriv_file) {
         ok &= AddIpoptStrOption(p, "derivative_test", s->limited_memory ? "first-order" : "second-order");

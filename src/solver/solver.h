@@ -18,6 +18,7 @@ typedef struct tldr_solver_settings {
     int derivative_test;    /* 1: run Ipopt's second-order derivative test at the start point; default 0 */
     double derivative_test_tol; /* relative tolerance of the derivative test, default 1e-5 */
     int warm_start;         /* 1: use the given multipliers (warm_start_init_point yes); default 0 */
+    double warm_mu_init;    /* barrier parameter to restart from when warm starting, default 1e-4 */
     FILE *progress;         /* if non-NULL, one line per iteration: iter, objective, inf_pr, inf_du, mu */
 } tldr_solver_settings;
 

@@ -31,7 +31,7 @@ static const bad_case cases[] = {
                                     "(got 100.5)"},
     {"type_quoted_number.yaml", 4, 9, "robot.mass must be a number in kg (got the quoted string \"25\""},
     {"null_value.yaml", 4, 3, "robot.mass has no value; expected a number in kg"},
-    {"section_scalar.yaml", 10, 8, "world must be a mapping with keys gravity (got 9.81)"},
+    {"section_scalar.yaml", 10, 8, "world must be a mapping with keys gravity, friction (got 9.81)"},
     {"duplicate.yaml", 5, 3, "duplicate key robot.radius (first given at 3:3)"},
     {"duplicate_top.yaml", 10, 1, "duplicate key task (first given at 5:1)"},
     {"missing_mass.yaml", 2, 1, "missing required key robot.mass"},
@@ -52,13 +52,21 @@ static const bad_case cases[] = {
     {"tol_zero.yaml", 11, 8, "solver.tol must be > 0 (got 0)"},
     {"print_level.yaml", 11, 16, "solver.print_level must be an integer in 0..12 (got 13)"},
     {"max_iter_negative.yaml", 11, 13, "solver.max_iter must be an integer >= 0 (got -1)"},
-    {"model_typo.yaml", 10, 8, "unknown model \"consistant\" (did you mean \"consistent\"?); accepted: ideal-push "
-                               "(consistent, paper, paper-corrected will come in a later version)"},
+    {"model_typo.yaml", 10, 8, "unknown model \"consistant\" (did you mean \"consistent\"?); accepted: ideal-push, "
+                               "consistent (paper, paper-corrected will come in a later version)"},
     {"model_planned.yaml", 10, 8, "model \"paper-corrected\" is not yet available for solve in this version (it will "
-                                  "come in a later version); available: ideal-push"},
+                                  "come in a later version); available: ideal-push, consistent"},
     {"method_typo.yaml", 11, 11, "unknown transcription.method \"hermite_simpson\" (did you mean "
                                  "\"hermite-simpson\"?); accepted: trapezoid, hermite-simpson"},
     {"hessian_bad.yaml", 11, 12, "unknown solver.hessian \"bfgs\"; accepted: exact, limited-memory"},
+    {"rods_no_stroke.yaml", 5, 3, "missing required key robot.rods.stroke (rod stroke l_max in m)"},
+    {"consistent_no_rods.yaml", 8, 1, "model consistent needs robot.rods (count, stroke, max_force, ...)"},
+    {"rods_with_limits.yaml", 9, 1, "limits.max_force is for model ideal-push; with rods use robot.rods.max_force"},
+    {"distance_and_roll.yaml", 9, 3, "task.target_roll and task.distance both given; give one"},
+    {"eps_order.yaml", 11, 3, "contact.eps_final (0.01) must not exceed contact.eps_start (0.0001)"},
+    {"rods_count.yaml", 5, 17, "robot.rods.count must be an integer in 1..32 (got 0)"},
+    {"friction_negative.yaml", 8, 10, "world.friction.tip must be >= 0 (got -0.2)"},
+    {"leverage_ideal.yaml", 5, 1, "task.leverage_only needs rods (model consistent)"},
     {"linear_solver.yaml", 11, 18, "unknown solver.linear_solver \"ma97\"; accepted: mumps"},
     {"objective_typo.yaml", 10, 12, "unknown objective \"min-time\" (did you mean \"min_time\"?); accepted: min_time, "
                                     "min_effort"},
@@ -142,9 +150,9 @@ static void check_string_errors(void)
         {"robot:\n  radius: 0.4\n  mass: 25 kg\n",
          "mem:3:9: robot.mass must be a number in kg (got 25 kg; write the number only, in kg)"},
         {"robot: {radius: 0.4, mass: 25, Mass: 3}\n",
-         "mem:1:32: unknown key robot.Mass (did you mean \"mass\"?); accepted keys in robot: radius, mass, inertia"},
+         "mem:1:32: unknown key robot.Mass (did you mean \"mass\"?); accepted keys in robot: radius, mass, inertia, rods"},
         {"model: |\n  ideal-push\n", "mem:1:8: unknown model \"ideal-push\\x0A\" (did you mean \"ideal-push\"?); "
-                                  "accepted: ideal-push (consistent, paper, paper-corrected will come in a later version)"},
+                                  "accepted: ideal-push, consistent (paper, paper-corrected will come in a later version)"},
         {"solver: {derivative_test: 1}\n", "mem:1:27: solver.derivative_test must be true or false (got 1)"},
         {"{robot: 1}: 2\n", "mem:1:1: keys in the top level must be plain words (got a mapping as a key)"},
         {"name: \"a\\0b\"\n", "mem:1:7: name \"a\\x00b\" contains a NUL character"},

@@ -34,6 +34,24 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (!same_double(a->solver.max_cpu_time_s, b->solver.max_cpu_time_s)) return "solver.max_cpu_time";
     if (a->solver.hessian != b->solver.hessian) return "solver.hessian";
     if (a->solver.derivative_test != b->solver.derivative_test) return "solver.derivative_test";
+    if (a->robot.rods.given != b->robot.rods.given) return "robot.rods";
+    if (a->robot.rods.count != b->robot.rods.count) return "robot.rods.count";
+    if (!same_double(a->robot.rods.phase_rad, b->robot.rods.phase_rad)) return "robot.rods.phase";
+    if (!same_double(a->robot.rods.moving_mass_kg, b->robot.rods.moving_mass_kg)) return "robot.rods.moving_mass";
+    if (!same_double(a->robot.rods.mass_radius_m, b->robot.rods.mass_radius_m)) return "robot.rods.mass_radius";
+    if (a->robot.rods.mass_radius_given != b->robot.rods.mass_radius_given) return "robot.rods.mass_radius_given";
+    if (!same_double(a->robot.rods.stroke_m, b->robot.rods.stroke_m)) return "robot.rods.stroke";
+    if (!same_double(a->robot.rods.max_speed_mps, b->robot.rods.max_speed_mps)) return "robot.rods.max_speed";
+    if (!same_double(a->robot.rods.max_force_N, b->robot.rods.max_force_N)) return "robot.rods.max_force";
+    if (!same_double(a->world.friction.sphere, b->world.friction.sphere)) return "world.friction.sphere";
+    if (!same_double(a->world.friction.tip, b->world.friction.tip)) return "world.friction.tip";
+    if (!same_double(a->task.target_roll_rad, b->task.target_roll_rad)) return "task.target_roll";
+    if (a->task.target_roll_given != b->task.target_roll_given) return "task.target_roll_given";
+    if (a->task.end_at_rest != b->task.end_at_rest) return "task.end_at_rest";
+    if (a->task.leverage_only != b->task.leverage_only) return "task.leverage_only";
+    if (!same_double(a->regularization, b->regularization)) return "regularization";
+    if (!same_double(a->contact.eps_start, b->contact.eps_start)) return "contact.eps_start";
+    if (!same_double(a->contact.eps_final, b->contact.eps_final)) return "contact.eps_final";
     return NULL;
 }
 

@@ -2,12 +2,16 @@
 # --- core model tests (lead) ---
 test('ideal_push', executable('test_ideal_push', 'test_ideal_push.c', include_directories : test_inc,
   dependencies : [model_dep]), protocol : 'tap', suite : 'model')
+test('product_outputs', executable('test_product_outputs', 'test_product_outputs.c',
+  include_directories : test_inc, dependencies : [model_dep]), protocol : 'tap', suite : 'model')
 # --- end core block ---
 # --- paper work tests (edit only this block) ---
 test('geometry', executable('test_geometry', 'test_geometry.c', include_directories : test_inc,
   dependencies : [model_dep]), protocol : 'tap', suite : 'model-paper')
 test('paper', executable('test_paper', 'test_paper.c', include_directories : test_inc,
   dependencies : [model_dep]), protocol : 'tap', suite : 'model-paper')
+test('paper_model', executable('test_paper_model', 'test_paper_model.c', include_directories : test_inc,
+  dependencies : [model_dep, m_dep]), protocol : 'tap', suite : 'model-papermodel')
 # --- end paper block ---
 # --- consistent-model tests (edit only this block) ---
 foreach t : ['fd']

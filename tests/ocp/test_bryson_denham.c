@@ -56,8 +56,8 @@ int main(void)
                       "N=80 J*");
     }
     /* With N a multiple of 3 the junctions t = 1/3, 2/3 are nodes and the exact solution (piecewise cubic p,
-     * linear a) is in the HS space on every interval: HS is exact up to solver tolerance (measured 1.2e-9, 3.5e-9, 5.7e-9 for
-     * N = 12, 24, 48: the interior-point residual grows with the number of active points). */
+     * linear a) is in the HS space on every interval: HS is exact up to solver tolerance (measured 1.2e-9,
+     * 3.5e-9, 5.7e-9 for N = 12, 24, 48: the interior-point residual grows with the number of active points). */
     const int Ms[] = {12, 24, 48};
     harness_study s3;
     harness_study_run(prob_bryson_denham, &m, TLDR_HERMITE_SIMPSON, Ms, 3, J_relax, "bryson-denham (junctions on "

@@ -78,6 +78,31 @@ int main(void)
             tap_ok(exact, "ideal push min-effort hermite-simpson: J* to 1e-8 at every N (solution in the HS space)");
         }
     }
+    /* The bang-bang's shape (shared/docs/model.md: switch 1.870829 s, peak 0.534522 m/s). With the switch on a node
+     * HS's T is exact, but the trajectory is not unique: T does not depend on the switch node's control c (Ipopt
+     * returns the centre of [-F_max, F_max], c = 0: measured 6e-14 N at N = 100). The interval ending at the switch
+     * then carries (F, F, c) and gains (h/6)(F - c)/m_eff less speed than the bang-bang, so the peak speed is short by
+     * v_peak (1 - c/F_max) / (3N), exactly v_peak / (3N) for c = 0 (measured 3.3 % at N = 10, 0.33 % at N = 100).
+     * Asserted: the peak sits at T* / 2 and its deficit is within the whole family's bound 2 v_peak / (3N). */
+    harness_run r;
+    const int Np = 100;
+    if (harness_solve(prob_ideal_push, &tt, TLDR_HERMITE_SIMPSON, Np, 0, &r)) {
+        const tldr_phase_solution *ps = &r.sol.phases[0];
+        int qmax = 0;
+        for (int q = 1; q < ps->npoints; q++)
+            if (ps->x[2 * q + 1] > ps->x[2 * qmax + 1]) qmax = q;
+        const double v_peak = tt.force_max_N / meff * Tstar / 2, deficit = v_peak - ps->x[2 * qmax + 1];
+        tap_diag("ideal push min-time HS N=%d: peak v = %.9f m/s at t = %.9f s, switch-node F = %.2e N (bang-bang "
+                 "%.9f m/s at %.9f s; deficit %.4e = %.6f x v_peak/(3N))", Np, ps->x[2 * qmax + 1], ps->t[qmax],
+                 ps->u[qmax], v_peak, Tstar / 2, deficit, deficit / (v_peak / (3.0 * Np)));
+        tap_ok(fabs(ps->t[qmax] - Tstar / 2) < 1e-7 && deficit >= -1e-9 && deficit <= 2 * v_peak / (3.0 * Np) + 1e-9,
+               "ideal push min-time hermite-simpson N=%d: peak speed at the switch (%.6f s), %.4e m/s short of the "
+               "bang-bang's %.6f m/s, within 2 v_peak/(3N) = %.4e", Np, ps->t[qmax], deficit, v_peak,
+               2 * v_peak / (3.0 * Np));
+    } else {
+        tap_ok(0, "ideal push min-time hermite-simpson N=%d: solve", Np);
+    }
+    harness_run_free(&r);
     tldr_model_destroy(&m);
     return tap_done();
 }

@@ -1,0 +1,15 @@
+/* Task builders: turn a problem into models and an OCP (private to src/app). */
+#ifndef TLDR_APP_TASK_H
+#define TLDR_APP_TASK_H
+
+#include "app/solve.h"
+
+/* roll with the ideal pusher (task_roll_ideal.c) */
+tldr_status tldr_task_roll_ideal_push(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
+/* roll with the consistent rod model, contact-implicit (task_roll_rods.c) */
+tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
+
+/* Registers output `out` of phase `phase` as relaxed: its upper bound is eps * scale at each homotopy step. */
+tldr_status tldr_task_add_relaxed(tldr_solve_report *rep, int phase, int out, double scale, tldr_error *err);
+
+#endif

@@ -1,0 +1,28 @@
+/* A model wrapper that appends product outputs p_k = a_k * b_k to another model's outputs, where each factor is any
+ * state, control or output of the inner model. Tasks use it for constraints the physics model does not provide
+ * directly, e.g. lambda_i * v_t,i <= 0 (a tip may push only while it slides backward or sticks) — without touching
+ * the physics. Derivatives are exact (product rule on the inner model's exact derivatives). */
+#ifndef TLDR_MODEL_PRODUCT_OUTPUTS_H
+#define TLDR_MODEL_PRODUCT_OUTPUTS_H
+
+#include "model/model.h"
+
+#define TLDR_PRODUCT_NAME_LEN 48
+
+typedef struct tldr_product_factor {
+    tldr_var_kind kind; /* state, control or output of the inner model */
+    int index;
+} tldr_product_factor;
+
+typedef struct tldr_product_def {
+    tldr_product_factor a, b;
+    char name[TLDR_PRODUCT_NAME_LEN]; /* output name, e.g. "lam_vt_0" */
+    char unit[TLDR_PRODUCT_NAME_LEN]; /* e.g. "N m/s" */
+} tldr_product_def;
+
+/* Creates `out` wrapping `inner` (borrowed: must outlive out) with n products appended after inner's outputs.
+ * States, controls and dynamics are the inner model's. */
+tldr_status tldr_product_model_create(tldr_model *out, const tldr_model *inner, const tldr_product_def *defs, int n,
+                                      tldr_error *err);
+
+#endif

@@ -1,0 +1,8 @@
+name: t
+robot:
+  radius: 0.4
+  mass: 25
+  rods: {count: 0, stroke: 0.1, max_force: 50}
+task:
+  type: roll
+  target_roll: 2.5
