@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Generates the derivative kernels of the consistent planar rigid-body model (docs/model-consistent.md).
 
-    python3 tools/gen_consistent.py            # writes src/model/consistent_gen.{h,c}
+    python3 tools/gen_consistent.py            # writes src/model/consistent_gen.{h,c}, consistent_implicit_gen.{h,c}
     python3 tools/gen_consistent.py --check    # also re-derives docs/model.md §4 rows and prints the residuals
 
 The equations of motion come from the Lagrangian (sympy), never from a hand-typed formula. Everything is additive
@@ -14,6 +14,12 @@ over rods, so each mode is split into three kernels whose sizes do not depend on
 g = global variables of the kernel (theta, theta_dot [, x, x_dot, T_s]), zl = the rod's (l, l_dot, l_ddot,
 lambda, T). Each kernel returns values, the gradient and the full Hessian w.r.t. its own inputs; the C engine
 (src/model/consistent.c) composes them with the chain rule. Structural sparsity patterns are emitted too.
+
+The implicit form (src/model/consistent_implicit.c) makes theta_ddot (and x_ddot) controls and the theta-row
+(x-row) residual an output. Then every output is b(g) + sum_i t(g, zl_i) and there are no aggregate sums: per mode
+two kernels, rod(P, alpha, v) with v = (g, zl) (the rod's own outputs, then its terms t of every global output) and
+glob(P, g) (the body terms b), each as values, values + gradient, and weighted Hessian sum_o W_o d2y_o. They go to
+src/model/consistent_implicit_gen.{h,c}; g = (theta, theta_dot, theta_ddot [, x, x_dot, x_ddot, T_s]).
 
 The generated C needs no Python at build time; re-run this script after changing the physics.
 """
@@ -370,6 +376,199 @@ def vin_or(inputs, pin):
     return pin + inputs
 
 
+# ---------------------------------------------------------------- implicit form
+class ImplicitTerms:
+    """Outputs of the implicit form of one mode, each split into a body term b(g) and a per-rod term t(g, zl)."""
+    pass
+
+
+def implicit_terms(md):
+    it = ImplicitTerms()
+    it.name = md.name
+    it.gvars = [th, thd, thdd] + ([X, Xd, Xdd, Ts] if md.slip else [])
+    it.lvars = md.lvars
+    rodN, bodyN = md.rod_newton, md.body_newton      # support reaction = sum rodN + bodyN (Newton on the robot)
+    # f rows (theta_dot, theta_ddot [, x_dot, x_ddot]): the accelerations are now plain variables
+    glob = [('theta_dot', 'rad/s', thd, 0), ('theta_ddot', 'rad/s^2', thdd, 0)]
+    if md.slip:
+        glob += [('x_dot', 'm/s', Xd, 0), ('x_ddot', 'm/s^2', Xdd, 0)]
+    it.n_f_glob = len(glob)
+    # equation-of-motion residuals (d/dt dL/dqd - dL/dq - Q), the rows the explicit form solves
+    eth_b, eth_t = md.body_rows[0], md.rod_rows[0]
+    if md.name == 'R':   # rolling resistance c_r r N_s tanh(theta_dot/omega_eps), N_s = sum of per-rod terms
+        sgn = cr * r * sp.tanh(thd / weps)
+        eth_b, eth_t = eth_b + sgn * bodyN[1], eth_t + sgn * rodN[1]
+    glob += [('eom_theta', 'N m', eth_b, eth_t)]
+    if md.slip:
+        glob += [('eom_x', 'N', md.body_rows[1], md.rod_rows[1])]
+    it.n_eom = len(glob) - it.n_f_glob
+    if md.name in ('R', 'S'):
+        Nb, Nt = bodyN[1], rodN[1]
+        Tb, Tt_ = (bodyN[0], rodN[0]) if md.name == 'R' else (Ts, 0)
+        glob += [('N_s', 'N', Nb, Nt), ('T_s', 'N', Tb, Tt_),
+                 ('sphere_cone_m', 'N', mus * Nb - Tb, mus * Nt - Tt_),
+                 ('sphere_cone_p', 'N', mus * Nb + Tb, mus * Nt + Tt_)]
+        if md.slip:
+            vs = Xd - r * thd
+            glob += [('v_slip', 'm/s', vs, 0), ('slip_power', 'W', Ts * vs, 0)]
+    else:
+        nv_ = [-sp.sin(md.phi), sp.cos(md.phi)]
+        tv_ = [sp.cos(md.phi), sp.sin(md.phi)]
+        Rnb, Rnt = bodyN[0] * nv_[0] + bodyN[1] * nv_[1], rodN[0] * nv_[0] + rodN[1] * nv_[1]
+        Rtb, Rtt = bodyN[0] * tv_[0] + bodyN[1] * tv_[1], rodN[0] * tv_[0] + rodN[1] * tv_[1]
+        glob += [('R_n', 'N', Rnb, Rnt), ('R_t', 'N', Rtb, Rtt),
+                 ('edge_cone_m', 'N', muE * Rnb - Rtb, muE * Rnt - Rtt),
+                 ('edge_cone_p', 'N', muE * Rnb + Rtb, muE * Rnt + Rtt),
+                 ('sphere_clear', 'm', md.C[1] - r, 0)]
+    glob += [('x_cm', 'm', Mb * md.C[0] / mtot, mr * md.p[0] / mtot),
+             ('y_cm', 'm', Mb * md.C[1] / mtot, mr * md.p[1] / mtot),
+             ('energy', 'J', md.KE0 + md.PE0, md.KEi + md.PEi), ('kinetic', 'J', md.KE0, md.KEi),
+             ('power', 'W', 0, md.F * ld)]
+    it.glob = glob
+    gap = md.Ptip[1]
+    it.rod = [('ldot', 'm/s', ld), ('ldd', 'm/s^2', a),
+              ('gap', 'm', gap), ('vt', 'm/s', md.tip_vx), ('F', 'N', md.F), ('lamgap', 'N m', lam * gap),
+              ('tip_cone_m', 'N', mut * lam - Tt), ('tip_cone_p', 'N', mut * lam + Tt)]
+    it.n_f_rod = 2
+    return it
+
+
+def emit_kernel(kind, signature, doc, inputs, outputs, wrt):
+    """kind 'val': y; 'jac': y and dy (nout x nin); 'hess': H = sum_o W[o] d2y_o (nin x nin, both triangles
+    assigned from one expression, so H is bitwise symmetric). Returns (text, gradient pattern, Hessian pattern)."""
+    nin = len(wrt)
+    outputs = [sp.sympify(e) for e in outputs]
+    exprs, targets, pat_d, pat_h = [], [], [], [0] * (nin * nin)
+    if kind in ('val', 'jac'):
+        for k, e in enumerate(outputs):
+            exprs.append(e)
+            targets.append('y[%d]' % k)
+    grads = [[sp.diff(e, s) for s in wrt] for e in outputs]
+    for k in range(len(outputs)):
+        for j in range(nin):
+            pat_d.append(1 if grads[k][j] != 0 else 0)
+            if kind == 'jac' and grads[k][j] != 0:
+                exprs.append(grads[k][j])
+                targets.append('dy[%d]' % (k * nin + j))
+    W = sp.symbols('W0:%d' % max(1, len(outputs)), real=True)
+    for i in range(nin):
+        for j in range(i, nin):
+            hij = 0
+            for k in range(len(outputs)):
+                if grads[k][i] != 0:
+                    hk = sp.diff(grads[k][i], wrt[j])
+                    if hk != 0:
+                        hij += W[k] * hk
+            if hij != 0:
+                pat_h[i * nin + j] = pat_h[j * nin + i] = 1
+                if kind == 'hess':
+                    exprs.append(hij)
+                    tg = 'H[%d]' % (i * nin + j)
+                    if i != j:
+                        tg += ' = H[%d]' % (j * nin + i)
+                    targets.append(tg)
+    repl, red = sp.cse(exprs, symbols=sp.numbered_symbols('t'), optimizations='basic')
+    used = set()
+    for _, e in repl:
+        used |= e.free_symbols
+    for e in red:
+        used |= e.free_symbols
+    lines = ['/* %s */' % doc, signature, '{']
+    for s, cexpr in inputs:
+        if s in used:
+            lines.append('    const double %s = %s;' % (PR._print(s), cexpr))
+    for k, Wk in enumerate(W):
+        if Wk in used:
+            lines.append('    const double %s = W[%d];' % (PR._print(Wk), k))
+    lines.append('    (void)P;')
+    if 'alpha' in signature and alpha not in used:
+        lines.append('    (void)alpha;')
+    if kind == 'hess':
+        lines.append('    (void)W;')
+    out = {'val': 'y', 'jac': 'dy', 'hess': 'H'}[kind]
+    size = {'val': len(outputs), 'jac': len(outputs) * nin, 'hess': nin * nin}[kind]
+    lines.append('    memset(%s, 0, sizeof(double) * %d);' % (out, max(1, size)))
+    for s, e in repl:
+        lines.append('    const double %s = %s;' % (s, PR.doprint(e)))
+    for tg, e in zip(targets, red):
+        lines.append('    %s = %s;' % (tg, PR.doprint(e)))
+    lines.append('}')
+    return '\n'.join(lines) + '\n', pat_d, pat_h
+
+
+def generate_implicit(its, out_dir):
+    src, descs = [], []
+    mx = {'ng': 0, 'nrod': 0, 'nglob': 0}
+    pin = [(s, 'P[%d]' % k) for k, s in enumerate(PS)]
+    for it in its:
+        m = it.name
+        ng = len(it.gvars)
+        vin = [(s, 'v[%d]' % k) for k, s in enumerate(it.gvars + it.lvars)]
+        gin = [(s, 'gv[%d]' % k) for k, s in enumerate(it.gvars)]   # (g is the gravity parameter)
+        rod_outs = [e for _, _, e in it.rod] + [t for _, _, _, t in it.glob]
+        glob_outs = [b for _, _, b, _ in it.glob]
+        for part, head, inputs, outs in (
+                ('rod', 'static void %s(const double *P, double alpha, const double *v, %s)', vin, rod_outs),
+                ('glob', 'static void %s(const double *P, const double *gv, %s)', gin, glob_outs)):
+            wrt = [s for s, _ in inputs]
+            for kind, args in (('val', 'double *y'), ('jac', 'double *y, double *dy'),
+                               ('hess', 'const double *W, double *H')):
+                fname = 'imp%s_%s_%s' % (m, part, kind)
+                txt, pd, ph = emit_kernel(kind, head % (fname, args), 'implicit mode %s %s kernel: %s' %
+                                          (m, part, {'val': 'values', 'jac': 'values and gradient',
+                                                     'hess': 'weighted Hessian'}[kind]),
+                                          pin + inputs, outs, wrt)
+                src.append(txt)
+            src.append(c_array('imp%s_%s_dpat' % (m, part), pd))
+            src.append(c_array('imp%s_%s_hpat' % (m, part), ph))
+            print('  implicit mode %s %s: %d outputs, %d inputs, %d grad nz, %d hess nz' %
+                  (m, part, len(outs), len(wrt), sum(pd), sum(ph)), file=sys.stderr)
+        names = lambda lst: '{' + ', '.join('{"%s", "%s"}' % (e[0], e[1]) for e in lst) + '}'
+        src.append('static const tldr_cgen_name imp%s_rod_names[%d] = %s;\n' % (m, len(it.rod), names(it.rod)))
+        src.append('static const tldr_cgen_name imp%s_glob_names[%d] = %s;\n' % (m, len(it.glob), names(it.glob)))
+        descs.append(
+            'const tldr_cigen_mode tldr_cigen_mode_%s = {\n'
+            '    .ng = %d, .n_rod = %d, .n_glob = %d, .n_f_rod = %d, .n_f_glob = %d, .n_eom = %d,\n'
+            '    .rod_val = imp%s_rod_val, .rod_jac = imp%s_rod_jac, .rod_hess = imp%s_rod_hess,\n'
+            '    .glob_val = imp%s_glob_val, .glob_jac = imp%s_glob_jac, .glob_hess = imp%s_glob_hess,\n'
+            '    .rod_dpat = imp%s_rod_dpat, .rod_hpat = imp%s_rod_hpat,\n'
+            '    .glob_dpat = imp%s_glob_dpat, .glob_hpat = imp%s_glob_hpat,\n'
+            '    .rod_names = imp%s_rod_names, .glob_names = imp%s_glob_names,\n'
+            '};\n' % ((m, ng, len(it.rod), len(it.glob), it.n_f_rod, it.n_f_glob, it.n_eom) + (m,) * 12))
+        mx['ng'] = max(mx['ng'], ng)
+        mx['nrod'] = max(mx['nrod'], len(it.rod))
+        mx['nglob'] = max(mx['nglob'], len(it.glob))
+    banner = '/* Generated by tools/gen_consistent.py; do not edit. Re-run the script to change the physics. */\n'
+    h = [banner,
+         '#ifndef TLDR_MODEL_CONSISTENT_IMPLICIT_GEN_H\n#define TLDR_MODEL_CONSISTENT_IMPLICIT_GEN_H\n\n',
+         '#include "model/consistent_gen.h" /* P[] layout (TLDR_CGEN_P_*), TLDR_CGEN_NL, tldr_cgen_name */\n\n',
+         'enum { TLDR_CIGEN_MAX_NG = %d, TLDR_CIGEN_MAX_NV = %d, TLDR_CIGEN_MAX_NROD = %d, '
+         'TLDR_CIGEN_MAX_NGLOB = %d };\n\n' % (mx['ng'], mx['ng'] + 5, mx['nrod'], mx['nglob']),
+         '/* Implicit form of one support mode. Kernel inputs: g = (theta, theta_dot, theta_ddot [, x, x_dot, x_ddot,\n',
+         ' * T_s]) (ng, array gv), v = (g, l, l_dot, l_ddot, lambda, T) (nv = ng + 5). rod_* outputs: the rod\'s n_rod outputs,\n',
+         ' * then its terms of the n_glob global outputs; glob_* outputs: the body terms of the n_glob global outputs.\n',
+         ' * Global outputs: n_f_glob f rows, n_eom equation-of-motion residuals, then the path outputs.\n',
+         ' * dy is nout x nin row-major; H = sum_o W[o] d2y_o (nin x nin); hpat is the union over outputs. */\n',
+         'typedef struct tldr_cigen_mode {\n',
+         '    int ng, n_rod, n_glob, n_f_rod, n_f_glob, n_eom;\n',
+         '    void (*rod_val)(const double *P, double alpha, const double *v, double *y);\n',
+         '    void (*rod_jac)(const double *P, double alpha, const double *v, double *y, double *dy);\n',
+         '    void (*rod_hess)(const double *P, double alpha, const double *v, const double *W, double *H);\n',
+         '    void (*glob_val)(const double *P, const double *gv, double *y);\n',
+         '    void (*glob_jac)(const double *P, const double *gv, double *y, double *dy);\n',
+         '    void (*glob_hess)(const double *P, const double *gv, const double *W, double *H);\n',
+         '    const unsigned char *rod_dpat, *rod_hpat, *glob_dpat, *glob_hpat;\n',
+         '    const tldr_cgen_name *rod_names, *glob_names;\n',
+         '} tldr_cigen_mode;\n\n',
+         'extern const tldr_cigen_mode tldr_cigen_mode_R, tldr_cigen_mode_S, tldr_cigen_mode_E;\n\n#endif\n']
+    c = [banner, '#include "model/consistent_implicit_gen.h"\n\n#include <math.h>\n#include <string.h>\n\n'] + \
+        src + descs
+    with open(os.path.join(out_dir, 'consistent_implicit_gen.h'), 'w') as fh:
+        fh.write(''.join(h))
+    with open(os.path.join(out_dir, 'consistent_implicit_gen.c'), 'w') as fh:
+        fh.write(''.join(c))
+
+
 # ---------------------------------------------------------------- checks against docs/model.md §4
 def check_model_md(modes):
     R, S, E = modes['R'], modes['S'], modes['E']
@@ -436,6 +635,7 @@ def main():
         ok = check_model_md(modes)
         print('model.md §4 rows:', 'all agree' if ok else 'DISAGREEMENT (see residuals above)')
     generate([modes['R'], modes['S'], modes['E']], args.out)
+    generate_implicit([implicit_terms(modes[m]) for m in 'RSE'], args.out)
 
 
 if __name__ == '__main__':

@@ -4,6 +4,7 @@ app_sources = files(
   'task_roll_rods.c',
   'results.c',
   'plots.c',
+  'rod_plots.c',
   # --- paper reproduction (paper work; edit only this block) ---
   'paper.c',
   'paper_figures.c',

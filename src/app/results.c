@@ -5,6 +5,8 @@
 
 #include "app/solve.h"
 #include "app/plots.h"
+#include "app/rod_plots.h"
+#include "model/consistent.h"
 #include "core/atomic_file.h"
 
 static void json_string(FILE *f, const char *s)
@@ -86,6 +88,29 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
     fprintf(f, ",\n  \"intervals\": %d", p->transcription.intervals);
     fprintf(f, ",\n  \"nlp_variables\": %d,\n  \"nlp_constraints\": %d", rep->n_variables, rep->n_constraints);
     fprintf(f, ",\n  \"iterations\": %d", r->iterations);
+    if (rep->nsteps) {
+        fprintf(f, ",\n  \"homotopy\": [");
+        for (int k = 0; k < rep->nsteps; k++)
+            fprintf(f, "%s{\"eps\": %.3g, \"iterations\": %d}", k ? ", " : "", rep->eps[k], rep->step_iterations[k]);
+        fprintf(f, "]");
+    }
+    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    if (cp) {
+        tldr_rod_usage use[TLDR_CONSISTENT_MAX_RODS];
+        tldr_error e;
+        if (tldr_rod_usage_of(rep, 1e-3 * cp->M * cp->g, use, cp->K, &e) == TLDR_OK) {
+            fprintf(f, ",\n  \"contact_threshold_N\": %.6g,\n  \"rods\": [", 1e-3 * cp->M * cp->g);
+            for (int i = 0; i < cp->K; i++) {
+                fprintf(f, "%s\n    {\"rod\": %d, \"peak_force_N\": %.6g, \"peak_lambda_N\": %.6g, "
+                           "\"max_extension_m\": %.6g, \"contacts_s\": [",
+                        i ? "," : "", i, use[i].peak_force_N, use[i].peak_lambda_N, use[i].max_extension_m);
+                for (int c = 0; c < use[i].ncontacts; c++)
+                    fprintf(f, "%s[%.4f, %.4f]", c ? ", " : "", use[i].start_s[c], use[i].end_s[c]);
+                fprintf(f, "]}");
+            }
+            fprintf(f, "\n  ]");
+        }
+    }
     fprintf(f, ",\n  \"solve_seconds\": ");
     json_number(f, r->solve_seconds);
     fprintf(f, "\n}\n");
@@ -112,5 +137,6 @@ tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_repor
     snprintf(title, sizeof title, "%s: %s, %s, objective %.6g %s", p->name, tldr_model_kind_name(p->model),
              tldr_objective_kind_name(p->objective), rep->solution.objective,
              p->objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s");
+    if (tldr_consistent_model_params(&rep->physics)) return tldr_rod_plots_write(rep, title, dir, err);
     return tldr_app_plot_schedule(rep, title, path_svg, err);
 }

@@ -56,7 +56,6 @@ static void solver_settings_of(const tldr_problem *p, const tldr_solve_options *
     ss->limited_memory = p->solver.hessian == TLDR_HESS_LIMITED_MEMORY;
     ss->derivative_test = p->solver.derivative_test;
     ss->progress = opt ? opt->progress : NULL;
-    if (getenv("TLDR_WARM_MU")) ss->warm_mu_init = atof(getenv("TLDR_WARM_MU")); /* TEMP experiment */
 }
 
 tldr_status tldr_app_solve(const tldr_problem *p, const tldr_solve_options *opt, tldr_solve_report *rep,

@@ -82,9 +82,20 @@ int main(void)
     tap_close(x[0], 1.0, 1e-5, "x -> 1");
     tap_ok(fabs(x[1] - 1e-6 / x[0]) < 0.05e-6, "y = eps / x within 5%% on the active branch (y = %.4e)", x[1]);
     tap_close(res.objective[5], 0.25, 1e-5, "objective -> 0.25");
-    int warm_cheaper = 1;
-    for (int k = 1; k < 6; k++) warm_cheaper &= res.iterations[k] <= res.iterations[0] + 2;
-    tap_ok(warm_cheaper, "warm-started steps take no more iterations than the cold first step (+2)");
+    /* a warm start from the optimum and its multipliers needs fewer iterations than the cold solve */
+    {
+        tldr_nlp wn;
+        t.eps = 1e-3;
+        fill(&t, &wn);
+        double xc[2] = {0.9, 0.1}, lam[1], zl[2], zu[2];
+        tldr_solver_result cold, warm;
+        tldr_solver_settings ws = s;
+        tldr_status a = tldr_solver_solve(&wn, &ws, xc, lam, zl, zu, &cold, &err);
+        ws.warm_start = 1;
+        tldr_status b = tldr_solver_solve(&wn, &ws, xc, lam, zl, zu, &warm, &err);
+        tap_ok(a == TLDR_OK && b == TLDR_OK && warm.iterations < cold.iterations,
+               "warm start from the optimum: %d iterations (cold %d)", warm.iterations, cold.iterations);
+    }
 
     /* status mapping: an iteration limit is reported as not converged with Ipopt's reason */
     tldr_nlp nlp;

@@ -1,0 +1,213 @@
+#include "app/rod_plots.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/consistent.h"
+#include "plot/svg.h"
+
+#define PI 3.14159265358979323846
+
+enum { PANEL_W = 820, PANEL_H = 230, FRAMES = 6 };
+
+static const char *const palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b",
+                                      "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+/* Column of a path output or state over all points of phase 0 (rod tasks are single-phase). */
+static double value_at(const tldr_phase_solution *ps, tldr_var_kind kind, int idx, int q)
+{
+    if (kind == TLDR_VAR_STATE) return ps->x[(size_t)q * ps->nx + idx];
+    if (kind == TLDR_VAR_CONTROL) return ps->u[(size_t)q * ps->nu + idx];
+    return ps->c[(size_t)q * ps->nc + idx];
+}
+
+static int find(const tldr_model *m, tldr_var_kind kind, const char *fmt, int i)
+{
+    char name[64];
+    snprintf(name, sizeof name, fmt, i);
+    return tldr_model_find(m, kind, name);
+}
+
+tldr_status tldr_rod_usage_of(const tldr_solve_report *rep, double threshold_N, tldr_rod_usage *usage, int K,
+                              tldr_error *err)
+{
+    const tldr_model *m = &rep->model;
+    const tldr_phase_solution *ps = &rep->solution.phases[0];
+    for (int i = 0; i < K; i++) {
+        tldr_rod_usage *u = &usage[i];
+        memset(u, 0, sizeof *u);
+        int il = find(m, TLDR_VAR_CONTROL, "lambda_%d", i), iF = find(m, TLDR_VAR_OUTPUT, "F_%d", i);
+        int ie = find(m, TLDR_VAR_STATE, "l_%d", i);
+        if (il < 0 || iF < 0 || ie < 0) return tldr_error_set(err, TLDR_ERR_INVALID, "report: rod %d not in the model", i);
+        int on = 0;
+        for (int q = 0; q < ps->npoints; q++) {
+            double lam = value_at(ps, TLDR_VAR_CONTROL, il, q);
+            u->peak_lambda_N = fmax(u->peak_lambda_N, lam);
+            u->peak_force_N = fmax(u->peak_force_N, fabs(value_at(ps, TLDR_VAR_OUTPUT, iF, q)));
+            u->max_extension_m = fmax(u->max_extension_m, value_at(ps, TLDR_VAR_STATE, ie, q));
+            int now = lam > threshold_N;
+            if (now && !on && u->ncontacts < TLDR_MAX_CONTACTS) u->start_s[u->ncontacts++] = ps->t[q];
+            if (now && u->ncontacts) u->end_s[u->ncontacts - 1] = ps->t[q];
+            on = now;
+        }
+    }
+    return TLDR_OK;
+}
+
+/* One chart with a series per listed output/state (fmt with %d for rods, or a plain name with count 1). */
+static tldr_status family_chart(const tldr_solve_report *rep, tldr_var_kind kind, const char *fmt, int count,
+                                const char *label, const char *unit, const char *title, tldr_svg_canvas *cv,
+                                double y0, tldr_error *err)
+{
+    const tldr_model *m = &rep->model;
+    const tldr_phase_solution *ps = &rep->solution.phases[0];
+    double *t = ps->t, *v = malloc(sizeof(double) * (size_t)ps->npoints);
+    if (!v) return tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory");
+    tldr_svg_chart *ch = NULL;
+    tldr_status st = tldr_svg_chart_create(&ch, err);
+    if (st == TLDR_OK && title) st = tldr_svg_chart_title(ch, title, err);
+    if (st == TLDR_OK) st = tldr_svg_chart_xlabel(ch, "t", "s", err);
+    if (st == TLDR_OK) st = tldr_svg_chart_ylabel(ch, label, unit, err);
+    tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_OUTSIDE_RIGHT);
+    for (int i = 0; i < count && st == TLDR_OK; i++) {
+        int idx = find(m, kind, fmt, i);
+        if (idx < 0) { st = tldr_error_set(err, TLDR_ERR_INVALID, "plot: no variable '%s' (%d)", fmt, i); break; }
+        for (int q = 0; q < ps->npoints; q++) v[q] = value_at(ps, kind, idx, q);
+        char name[64];
+        if (count > 1) snprintf(name, sizeof name, "rod %d", i);
+        else snprintf(name, sizeof name, "%s", m->ops->var_info(m, kind, idx).name);
+        tldr_svg_style s = {.color = palette[i % 10], .width_px = 1.6};
+        st = tldr_svg_chart_add_series(ch, name, t, v, (size_t)ps->npoints, &s, err);
+    }
+    if (st == TLDR_OK) st = tldr_svg_chart_render(ch, cv, 0, y0, PANEL_W, PANEL_H, err);
+    tldr_svg_chart_free(ch);
+    free(v);
+    return st;
+}
+
+static tldr_status save_panels(tldr_svg_canvas *cv, const char *dir, const char *file, tldr_error *err)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    return tldr_svg_canvas_save(cv, path, err);
+}
+
+/* Friction use |T_s| / (mu_s N_s) as a derived series. */
+static tldr_status support_chart(const tldr_solve_report *rep, tldr_svg_canvas *cv, double y0, tldr_error *err)
+{
+    const tldr_model *m = &rep->model;
+    const tldr_phase_solution *ps = &rep->solution.phases[0];
+    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    int iN = find(m, TLDR_VAR_OUTPUT, "N_s", 0), iT = find(m, TLDR_VAR_OUTPUT, "T_s", 0);
+    double *use = malloc(sizeof(double) * (size_t)ps->npoints);
+    if (!use) return tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory");
+    for (int q = 0; q < ps->npoints; q++) {
+        double N = value_at(ps, TLDR_VAR_OUTPUT, iN, q), T = value_at(ps, TLDR_VAR_OUTPUT, iT, q);
+        use[q] = (cp && cp->mu_s > 0 && N > 0) ? fabs(T) / (cp->mu_s * N) : NAN;
+    }
+    tldr_svg_chart *ch = NULL;
+    tldr_status st = tldr_svg_chart_create(&ch, err);
+    if (st == TLDR_OK) st = tldr_svg_chart_xlabel(ch, "t", "s", err);
+    if (st == TLDR_OK) st = tldr_svg_chart_ylabel(ch, "sphere friction use |T_s|/(μ_s N_s)", NULL, err);
+    if (st == TLDR_OK) st = tldr_svg_chart_yrange(ch, 0.0, 1.05, err);
+    tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_NONE);
+    tldr_svg_style s = {.color = "#d62728"};
+    if (st == TLDR_OK) st = tldr_svg_chart_add_series(ch, "friction use", ps->t, use, (size_t)ps->npoints, &s, err);
+    if (st == TLDR_OK) st = tldr_svg_chart_add_hline(ch, 1.0, "cone limit", NULL, err);
+    if (st == TLDR_OK) st = tldr_svg_chart_render(ch, cv, 0, y0, PANEL_W, PANEL_H, err);
+    tldr_svg_chart_free(ch);
+    free(use);
+    return st;
+}
+
+/* Filmstrip: FRAMES snapshots side by side, each to the same scale, with the ground, the sphere, its rods (tip
+ * contacts marked) and the time. Each frame is centred on the sphere; the x of its centre is printed. */
+static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, const char *path, tldr_error *err)
+{
+    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    if (!cp) return tldr_error_set(err, TLDR_ERR_INVALID, "motion plot: not a consistent-model solution");
+    const int K = cp->K;
+    const double fw = 220, fh = 240, scale = 160.0 / (2 * (cp->r + cp->l_max)); /* px per m */
+    tldr_svg_canvas *cv;
+    tldr_status st = tldr_svg_canvas_create(fw * FRAMES, fh + 40, &cv, err);
+    if (st != TLDR_OK) return st;
+    if (title) st = tldr_svg_text(cv, 10, 22, title, 15, TLDR_SVG_ANCHOR_START, 0, NULL, err);
+    const tldr_solution *s = &rep->solution;
+    double x[64];
+    const int nx = rep->model.nx;
+    const tldr_svg_paint ground = {"#555555", 2, NULL, NULL, 0}, shell = {"#1f77b4", 2, "#dbe9f6", NULL, 0};
+    const tldr_svg_paint rod = {"#333333", 2.5, NULL, NULL, 0}, push = {"#d62728", 3.5, NULL, NULL, 0};
+    const tldr_svg_paint frame = {"#cccccc", 1, NULL, "4 3", 0};
+    int ilam0 = tldr_consistent_iu_lambda(K, 0);
+    for (int f = 0; f < FRAMES && st == TLDR_OK; f++) {
+        double t = s->final_time_s * f / (FRAMES - 1), u[128];
+        int ph;
+        st = tldr_solution_eval(s, t, &ph, x, u, err);
+        if (st != TLDR_OK) break;
+        (void)nx;
+        const double theta = x[0], cx_m = cp->x0 + cp->r * theta;
+        const double ox = fw * f + fw / 2, gy = 40 + fh - 20; /* frame centre x, ground y [px] */
+        const double cy = gy - cp->r * scale;
+        if ((st = tldr_svg_rect(cv, fw * f + 4, 40, fw - 8, fh - 4, &frame, err)) != TLDR_OK) break;
+        if ((st = tldr_svg_line(cv, fw * f + 8, gy, fw * (f + 1) - 8, gy, &ground, err)) != TLDR_OK) break;
+        if ((st = tldr_svg_circle(cv, ox, cy, cp->r * scale, &shell, err)) != TLDR_OK) break;
+        for (int i = 0; i < K && st == TLDR_OK; i++) {
+            double zeta = theta + cp->phase + 2 * PI * i / K, l = x[tldr_consistent_ix_l(K, i)];
+            double ux = -sin(zeta), uy = -cos(zeta); /* world frame, y up */
+            double x1 = ox + cp->r * 0.55 * ux * scale, y1 = cy - cp->r * 0.55 * uy * scale;
+            double x2 = ox + (cp->r + l) * ux * scale, y2 = cy - (cp->r + l) * uy * scale;
+            int pushing = u[ilam0 + i] > 1e-3 * cp->M * cp->g;
+            st = tldr_svg_line(cv, x1, y1, x2, y2, pushing ? &push : &rod, err);
+        }
+        /* a mark on the shell shows the roll */
+        double mx = ox + cp->r * scale * sin(theta), my = cy + cp->r * scale * cos(theta) * -1.0;
+        const tldr_svg_paint dot = {"#1f77b4", 1, "#1f77b4", NULL, 0};
+        if (st == TLDR_OK) st = tldr_svg_circle(cv, mx, my, 3, &dot, err);
+        char label[96];
+        snprintf(label, sizeof label, "t = %.2f s, x = %.3f m", t, cx_m);
+        if (st == TLDR_OK) st = tldr_svg_text(cv, ox, 60, label, 12, TLDR_SVG_ANCHOR_MIDDLE, 0, NULL, err);
+    }
+    if (st == TLDR_OK)
+        st = tldr_svg_text(cv, 10, fh + 34, "red: rod pushing on the ground (contact force > 0.001 M g); scale: sphere radius to scale",
+                           11, TLDR_SVG_ANCHOR_START, 0, "#555555", err);
+    if (st == TLDR_OK) st = tldr_svg_canvas_save(cv, path, err);
+    tldr_svg_canvas_free(cv);
+    return st;
+}
+
+tldr_status tldr_rod_plots_write(const tldr_solve_report *rep, const char *title, const char *dir, tldr_error *err)
+{
+    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    if (!cp) return tldr_error_set(err, TLDR_ERR_INVALID, "rod plots: not a consistent-model solution");
+    const int K = cp->K;
+    tldr_svg_canvas *cv;
+    tldr_status st = tldr_svg_canvas_create(PANEL_W, 2 * PANEL_H, &cv, err);
+    if (st != TLDR_OK) return st;
+    st = family_chart(rep, TLDR_VAR_STATE, "theta", 1, "roll angle θ", "rad", title, cv, 0, err);
+    if (st == TLDR_OK) st = family_chart(rep, TLDR_VAR_STATE, "theta_dot", 1, "roll rate dθ/dt", "rad/s", NULL, cv, PANEL_H, err);
+    if (st == TLDR_OK) st = save_panels(cv, dir, "roll.svg", err);
+    tldr_svg_canvas_free(cv);
+    if (st != TLDR_OK) return st;
+
+    if ((st = tldr_svg_canvas_create(PANEL_W, 3 * PANEL_H, &cv, err)) != TLDR_OK) return st;
+    st = family_chart(rep, TLDR_VAR_STATE, "l_%d", K, "extension l_i", "m", title, cv, 0, err);
+    if (st == TLDR_OK) st = family_chart(rep, TLDR_VAR_OUTPUT, "F_%d", K, "actuator force F_i", "N", NULL, cv, PANEL_H, err);
+    if (st == TLDR_OK)
+        st = family_chart(rep, TLDR_VAR_CONTROL, "lambda_%d", K, "tip normal force λ_i", "N", NULL, cv, 2 * PANEL_H, err);
+    if (st == TLDR_OK) st = save_panels(cv, dir, "rods.svg", err);
+    tldr_svg_canvas_free(cv);
+    if (st != TLDR_OK) return st;
+
+    if ((st = tldr_svg_canvas_create(PANEL_W, 2 * PANEL_H, &cv, err)) != TLDR_OK) return st;
+    st = family_chart(rep, TLDR_VAR_OUTPUT, "N_s", 1, "sphere normal force N_s", "N", title, cv, 0, err);
+    if (st == TLDR_OK) st = support_chart(rep, cv, PANEL_H, err);
+    if (st == TLDR_OK) st = save_panels(cv, dir, "support.svg", err);
+    tldr_svg_canvas_free(cv);
+    if (st != TLDR_OK) return st;
+
+    char path[4096];
+    snprintf(path, sizeof path, "%s/motion.svg", dir);
+    return filmstrip(rep, title, path, err);
+}
