@@ -383,6 +383,9 @@ class ImplicitTerms:
 
 
 def implicit_terms(md):
+    # In mode E the rod terms hide identities such as C_theta . u_i' = -r cos(phiE + alpha) (no theta): simplify
+    # them there, so the symbolic patterns (= the masks) carry no entry that is zero at every point.
+    simp = sp.simplify if md.name == 'E' else (lambda e: e)
     it = ImplicitTerms()
     it.name = md.name
     it.gvars = [th, thd, thdd] + ([X, Xd, Xdd, Ts] if md.slip else [])
@@ -398,10 +401,11 @@ def implicit_terms(md):
     if md.name == 'R':   # rolling resistance c_r r N_s tanh(theta_dot/omega_eps), N_s = sum of per-rod terms
         sgn = cr * r * sp.tanh(thd / weps)
         eth_b, eth_t = eth_b + sgn * bodyN[1], eth_t + sgn * rodN[1]
-    glob += [('eom_theta', 'N m', eth_b, eth_t)]
+    glob += [('eom_theta', 'N m', eth_b, simp(eth_t))]
     if md.slip:
         glob += [('eom_x', 'N', md.body_rows[1], md.rod_rows[1])]
     it.n_eom = len(glob) - it.n_f_glob
+    Fr = simp(md.F)
     if md.name in ('R', 'S'):
         Nb, Nt = bodyN[1], rodN[1]
         Tb, Tt_ = (bodyN[0], rodN[0]) if md.name == 'R' else (Ts, 0)
@@ -414,20 +418,22 @@ def implicit_terms(md):
     else:
         nv_ = [-sp.sin(md.phi), sp.cos(md.phi)]
         tv_ = [sp.cos(md.phi), sp.sin(md.phi)]
-        Rnb, Rnt = bodyN[0] * nv_[0] + bodyN[1] * nv_[1], rodN[0] * nv_[0] + rodN[1] * nv_[1]
-        Rtb, Rtt = bodyN[0] * tv_[0] + bodyN[1] * tv_[1], rodN[0] * tv_[0] + rodN[1] * tv_[1]
+        Rnb, Rnt = bodyN[0] * nv_[0] + bodyN[1] * nv_[1], simp(rodN[0] * nv_[0] + rodN[1] * nv_[1])
+        Rtb, Rtt = bodyN[0] * tv_[0] + bodyN[1] * tv_[1], simp(rodN[0] * tv_[0] + rodN[1] * tv_[1])
         glob += [('R_n', 'N', Rnb, Rnt), ('R_t', 'N', Rtb, Rtt),
                  ('edge_cone_m', 'N', muE * Rnb - Rtb, muE * Rnt - Rtt),
                  ('edge_cone_p', 'N', muE * Rnb + Rtb, muE * Rnt + Rtt),
                  ('sphere_clear', 'm', md.C[1] - r, 0)]
     glob += [('x_cm', 'm', Mb * md.C[0] / mtot, mr * md.p[0] / mtot),
              ('y_cm', 'm', Mb * md.C[1] / mtot, mr * md.p[1] / mtot),
-             ('energy', 'J', md.KE0 + md.PE0, md.KEi + md.PEi), ('kinetic', 'J', md.KE0, md.KEi),
-             ('power', 'W', 0, md.F * ld)]
-    it.glob = glob
+             ('energy', 'J', md.KE0 + md.PE0, simp(md.KEi + md.PEi)), ('kinetic', 'J', md.KE0, simp(md.KEi)),
+             ('power', 'W', 0, Fr * ld)]
+    # body terms depend on g only; simplify so that e.g. |C_dot|^2 = r^2 theta_dot^2 in mode E carries no
+    # structural theta dependence (the masks are the symbolic patterns and must be tight)
+    it.glob = [(n, u_, sp.simplify(b) if b != 0 else b, t) for n, u_, b, t in glob]
     gap = md.Ptip[1]
     it.rod = [('ldot', 'm/s', ld), ('ldd', 'm/s^2', a),
-              ('gap', 'm', gap), ('vt', 'm/s', md.tip_vx), ('F', 'N', md.F), ('lamgap', 'N m', lam * gap),
+              ('gap', 'm', gap), ('vt', 'm/s', md.tip_vx), ('F', 'N', Fr), ('lamgap', 'N m', lam * gap),
               ('tip_cone_m', 'N', mut * lam - Tt), ('tip_cone_p', 'N', mut * lam + Tt)]
     it.n_f_rod = 2
     return it
@@ -483,6 +489,8 @@ def emit_kernel(kind, signature, doc, inputs, outputs, wrt):
     lines.append('    (void)P;')
     if 'alpha' in signature and alpha not in used:
         lines.append('    (void)alpha;')
+    if 'gv' in signature:
+        lines.append('    (void)gv;')
     if kind == 'hess':
         lines.append('    (void)W;')
     out = {'val': 'y', 'jac': 'dy', 'hess': 'H'}[kind]
@@ -544,9 +552,10 @@ def generate_implicit(its, out_dir):
          '#include "model/consistent_gen.h" /* P[] layout (TLDR_CGEN_P_*), TLDR_CGEN_NL, tldr_cgen_name */\n\n',
          'enum { TLDR_CIGEN_MAX_NG = %d, TLDR_CIGEN_MAX_NV = %d, TLDR_CIGEN_MAX_NROD = %d, '
          'TLDR_CIGEN_MAX_NGLOB = %d };\n\n' % (mx['ng'], mx['ng'] + 5, mx['nrod'], mx['nglob']),
-         '/* Implicit form of one support mode. Kernel inputs: g = (theta, theta_dot, theta_ddot [, x, x_dot, x_ddot,\n',
-         ' * T_s]) (ng, array gv), v = (g, l, l_dot, l_ddot, lambda, T) (nv = ng + 5). rod_* outputs: the rod\'s n_rod outputs,\n',
-         ' * then its terms of the n_glob global outputs; glob_* outputs: the body terms of the n_glob global outputs.\n',
+         '/* Implicit form of one support mode. Kernel inputs: g = (theta, theta_dot, theta_ddot\n',
+         ' * [, x, x_dot, x_ddot, T_s]) (ng; array gv), v = (g, l, l_dot, l_ddot, lambda, T) (nv = ng + 5).\n',
+         ' * rod_* outputs: the rod\'s n_rod outputs, then its terms of the n_glob global outputs;\n',
+         ' * glob_* outputs: the body terms of the global outputs.\n',
          ' * Global outputs: n_f_glob f rows, n_eom equation-of-motion residuals, then the path outputs.\n',
          ' * dy is nout x nin row-major; H = sum_o W[o] d2y_o (nin x nin); hpat is the union over outputs. */\n',
          'typedef struct tldr_cigen_mode {\n',

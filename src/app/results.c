@@ -94,7 +94,7 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
             fprintf(f, "%s{\"eps\": %.3g, \"iterations\": %d}", k ? ", " : "", rep->eps[k], rep->step_iterations[k]);
         fprintf(f, "]");
     }
-    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
     if (cp) {
         tldr_rod_usage use[TLDR_CONSISTENT_MAX_RODS];
         tldr_error e;
@@ -137,6 +137,6 @@ tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_repor
     snprintf(title, sizeof title, "%s: %s, %s, objective %.6g %s", p->name, tldr_model_kind_name(p->model),
              tldr_objective_kind_name(p->objective), rep->solution.objective,
              p->objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s");
-    if (tldr_consistent_model_params(&rep->physics)) return tldr_rod_plots_write(rep, title, dir, err);
+    if (rep->has_rods) return tldr_rod_plots_write(rep, title, dir, err);
     return tldr_app_plot_schedule(rep, title, path_svg, err);
 }

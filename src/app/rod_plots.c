@@ -99,7 +99,7 @@ static tldr_status support_chart(const tldr_solve_report *rep, tldr_svg_canvas *
 {
     const tldr_model *m = &rep->model;
     const tldr_phase_solution *ps = &rep->solution.phases[0];
-    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
     int iN = find(m, TLDR_VAR_OUTPUT, "N_s", 0), iT = find(m, TLDR_VAR_OUTPUT, "T_s", 0);
     double *use = malloc(sizeof(double) * (size_t)ps->npoints);
     if (!use) return tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory");
@@ -126,7 +126,7 @@ static tldr_status support_chart(const tldr_solve_report *rep, tldr_svg_canvas *
  * contacts marked) and the time. Each frame is centred on the sphere; the x of its centre is printed. */
 static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, const char *path, tldr_error *err)
 {
-    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
     if (!cp) return tldr_error_set(err, TLDR_ERR_INVALID, "motion plot: not a consistent-model solution");
     const int K = cp->K;
     const double fw = 220, fh = 240, scale = 160.0 / (2 * (cp->r + cp->l_max)); /* px per m */
@@ -179,7 +179,7 @@ static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, co
 
 tldr_status tldr_rod_plots_write(const tldr_solve_report *rep, const char *title, const char *dir, tldr_error *err)
 {
-    const tldr_consistent_params *cp = tldr_consistent_model_params(&rep->physics);
+    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
     if (!cp) return tldr_error_set(err, TLDR_ERR_INVALID, "rod plots: not a consistent-model solution");
     const int K = cp->K;
     tldr_svg_canvas *cv;

@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "io/problem.h"
+#include "model/consistent.h"
 #include "model/model.h"
 #include "ocp/ocp.h"
 #include "solver/solver.h"
@@ -27,6 +28,8 @@ typedef struct tldr_relaxed_output {
 typedef struct tldr_solve_report {
     tldr_model model;        /* the model the phase uses (may wrap `physics`) */
     tldr_model physics;      /* the wrapped physics model when `model` is a wrapper, else unused */
+    int has_rods;                    /* 1 for rod-model tasks; then `rods` holds the robot's parameters */
+    tldr_consistent_params rods;
     tldr_ocp *ocp;
     int nrelaxed;
     tldr_relaxed_output relaxed[TLDR_MAX_RELAXED];

@@ -3,12 +3,16 @@
  * Every rod may touch the ground; which one pushes when is decided by the optimiser through
  *   lambda_i >= 0, gap_i >= 0, lambda_i gap_i <= eps M g r                 (relaxed complementarity, homotopy on eps)
  *   T_i = mu_t lambda_i, lambda_i vt_i <= eps M g v_max                    (tip friction, see below)
- *   |F_i| <= max_force, 0 <= l_i <= stroke, |ldot_i| <= max_speed, N_s >= 0, |T_s| <= mu_s N_s.
+ *   |F_i| <= max_force, 0 <= l_i <= stroke, |ldot_i| <= max_speed, |ldd_i| <= max_accel, N_s >= 0,
+ *   |T_s| <= mu_s N_s.
  * Tip friction: a tip in contact either sticks (vt = 0) or, while its rod extends, slides backward (vt < 0), when
  * Coulomb friction on the robot is forward, T_i = +mu_t lambda_i (model.md §4.5: exact in the pushing quadrant).
  * The product constraint lambda_i vt_i <= 0 forbids pushing while the tip slides forward, where that law would be
  * wrong; at a sticking tip it takes the cone's edge value (conservative).
- * Leverage-only rolls fix lambda_i = T_i = 0 and keep every tip at least LEVER_CLEARANCE_M above the ground. */
+ * The physics is the consistent model's implicit form (accelerations are controls, the equation of motion an
+ * equality path constraint): its Hessian is block-sparse per rod, which keeps the sparse KKT factorisation cheap.
+ * Leverage-only rolls fix lambda_i = T_i = 0: no rod pushes on the ground (a retracted rod passing under the
+ * centre still touches it with gap 0 — its tip is flush with the shell, which is what rolls on the ground). */
 #include "app/task.h"
 
 #include <math.h>
@@ -16,9 +20,9 @@
 #include <string.h>
 
 #include "model/consistent.h"
+#include "model/consistent_implicit.h"
 #include "model/product_outputs.h"
 
-#define LEVER_CLEARANCE_M 1e-3 /* tip clearance of a leverage-only roll: no rod touches the ground */
 
 static int out_index(const tldr_model *m, const char *fmt, int i)
 {
@@ -49,8 +53,10 @@ tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, t
 {
     tldr_consistent_params cp;
     consistent_params_of(p, &cp);
-    tldr_status st = tldr_consistent_model_create(&rep->physics, &cp, TLDR_SUPPORT_ROLL, err);
+    tldr_status st = tldr_consistent_implicit_create(&rep->physics, &cp, TLDR_SUPPORT_ROLL, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
+    rep->has_rods = 1;
+    rep->rods = cp;
     const int K = cp.K;
     const tldr_model *phy = &rep->physics;
 
@@ -92,6 +98,8 @@ tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, t
     for (int i = 0; i < K; i++) {
         int ia = tldr_consistent_iu_ldd(K, i), il = tldr_consistent_iu_lambda(K, i), it = tldr_consistent_iu_T(K, i);
         ph->u_scale[ia] = a_ref;
+        ph->u_lo[ia] = -p->robot.rods.max_accel_mps2;
+        ph->u_hi[ia] = p->robot.rods.max_accel_mps2;
         ph->u_lo[il] = 0.0;
         ph->u_hi[il] = p->task.leverage_only ? 0.0 : lam_max;
         ph->u_lo[it] = p->task.leverage_only ? 0.0 : -cp.mu_t * lam_max;
@@ -103,7 +111,7 @@ tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, t
     for (int i = 0; i < K; i++) {
         int g = out_index(m, "gap_%d", i), F = out_index(m, "F_%d", i), lg = out_index(m, "lamgap_%d", i);
         int tc = out_index(m, "tip_cone_m_%d", i), lv = out_index(m, "lam_vt_%d", i);
-        ph->c_lo[g] = p->task.leverage_only ? LEVER_CLEARANCE_M : 0.0;
+        ph->c_lo[g] = 0.0;
         ph->c_scale[g] = r;
         ph->c_lo[F] = -cp.F_max;
         ph->c_hi[F] = cp.F_max;
@@ -118,6 +126,13 @@ tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, t
             if ((st = tldr_task_add_relaxed(rep, 0, lv, Mg * cp.v_max, err)) != TLDR_OK) return st;
         }
     }
+    /* the equation of motion, and its acceleration control */
+    const int ia = tldr_consistent_implicit_iu_theta_ddot(K, TLDR_SUPPORT_ROLL);
+    const int ie = tldr_consistent_implicit_ic_eom_theta();
+    ph->c_lo[ie] = ph->c_hi[ie] = 0.0;
+    ph->c_scale[ie] = Mg * r;
+    ph->u_scale[ia] = cp.g / r;
+    ph->u_guess[ia] = 0.0;
     int ns = out_index(m, "N_s", 0), cm = out_index(m, "sphere_cone_m", 0), cpi = out_index(m, "sphere_cone_p", 0);
     ph->c_lo[ns] = 0.0;
     ph->c_lo[cm] = 0.0;

@@ -112,7 +112,7 @@ static int cmd_solve(int argc, char **argv)
            rep.solver.status_name, rep.solution.objective, p.objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s",
            rep.solution.final_time_s, rep.solver.iterations, rep.solver.solve_seconds, p.transcription.intervals,
            tldr_transcription_kind_name(p.transcription.method));
-    printf("wrote %s/schedule.csv, %s/summary.json, %s/schedule.svg\n", dir, dir, dir);
+    printf("wrote %s/ (schedule.csv, summary.json, SVG plots)\n", dir);
     tldr_solve_report_free(&rep);
     return 0;
 }

@@ -49,6 +49,8 @@ typedef struct tldr_problem {
             int mass_radius_given;
             double stroke_m;        /* robot.rods.stroke l_max > 0, required with rods */
             double max_speed_mps;   /* robot.rods.max_speed > 0, default 0.1 */
+            double max_accel_mps2;  /* robot.rods.max_accel > 0, default 1.0: bounds the rod acceleration (smooth
+                                       setpoints; without it the interpolated speed overshoots between nodes) */
             double max_force_N;     /* robot.rods.max_force > 0, required with rods */
             tldr_src_loc max_force_loc, stroke_loc;
         } rods;

@@ -42,6 +42,7 @@ void tldr_problem_defaults(tldr_problem *p)
     p->robot.rods.mass_radius_m = NAN; /* defaults to the radius */
     p->robot.rods.stroke_m = NAN;
     p->robot.rods.max_speed_mps = 0.1;
+    p->robot.rods.max_accel_mps2 = 1.0;
     p->robot.rods.max_force_N = NAN;
     p->task.target_roll_rad = NAN;
     p->task.end_at_rest = 1;
@@ -76,7 +77,7 @@ static tldr_status missing(const pv_ctx *c, const yt_node *parent_key, const cha
 static tldr_status load_rods(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
     static const char *const keys[] = {"count", "phase", "moving_mass", "mass_radius", "stroke", "max_speed",
-                                       "max_force"};
+                                       "max_force", "max_accel"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "robot.rods", keys, COUNT(keys)));
@@ -98,10 +99,11 @@ static tldr_status load_rods(const pv_ctx *c, const yt_node *key, const yt_node 
             p->robot.rods.stroke_loc = loc_of(v);
             break;
         case 5: TRY(pv_positive(c, kn, v, path, "m/s", &p->robot.rods.max_speed_mps)); break;
-        default:
+        case 6:
             TRY(pv_positive(c, kn, v, path, "N", &p->robot.rods.max_force_N));
             p->robot.rods.max_force_loc = loc_of(v);
             break;
+        default: TRY(pv_positive(c, kn, v, path, "m/s^2", &p->robot.rods.max_accel_mps2)); break;
         }
     }
     if (!seen[4]) return missing(c, key, "robot.rods.stroke", "rod stroke l_max in m");

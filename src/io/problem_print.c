@@ -110,6 +110,7 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
             number_entry(out, 4, 0, "mass_radius", p->robot.rods.mass_radius_m, "m, centre to moving mass at l = 0");
         number_entry(out, 4, 0, "stroke", p->robot.rods.stroke_m, "m");
         number_entry(out, 4, 0, "max_speed", p->robot.rods.max_speed_mps, "m/s");
+        number_entry(out, 4, 0, "max_accel", p->robot.rods.max_accel_mps2, "m/s^2");
         number_entry(out, 4, 0, "max_force", p->robot.rods.max_force_N, "N");
     }
 

@@ -6,9 +6,10 @@
 
 enum { TLDR_CIGEN_MAX_NG = 7, TLDR_CIGEN_MAX_NV = 12, TLDR_CIGEN_MAX_NROD = 8, TLDR_CIGEN_MAX_NGLOB = 17 };
 
-/* Implicit form of one support mode. Kernel inputs: g = (theta, theta_dot, theta_ddot [, x, x_dot, x_ddot,
- * T_s]) (ng, array gv), v = (g, l, l_dot, l_ddot, lambda, T) (nv = ng + 5). rod_* outputs: the rod's n_rod outputs,
- * then its terms of the n_glob global outputs; glob_* outputs: the body terms of the n_glob global outputs.
+/* Implicit form of one support mode. Kernel inputs: g = (theta, theta_dot, theta_ddot
+ * [, x, x_dot, x_ddot, T_s]) (ng; array gv), v = (g, l, l_dot, l_ddot, lambda, T) (nv = ng + 5).
+ * rod_* outputs: the rod's n_rod outputs, then its terms of the n_glob global outputs;
+ * glob_* outputs: the body terms of the global outputs.
  * Global outputs: n_f_glob f rows, n_eom equation-of-motion residuals, then the path outputs.
  * dy is nout x nin row-major; H = sum_o W[o] d2y_o (nin x nin); hpat is the union over outputs. */
 typedef struct tldr_cigen_mode {

@@ -9,6 +9,7 @@ void tldr_ocp_settings_default(tldr_ocp_settings *s)
 {
     s->transcription = TLDR_TRAPEZOID;
     s->obj_scale = 0.0;
+    s->bound_midpoints = 1;
 }
 
 tldr_status tldr_ocp_create(tldr_ocp **out, const tldr_ocp_settings *s, tldr_error *err)
@@ -28,7 +29,7 @@ tldr_status tldr_ocp_create(tldr_ocp **out, const tldr_ocp_settings *s, tldr_err
 
 static void free_layout(phase_layout *L)
 {
-    free(L->beta); free(L->path_idx); free(L->final_idx); free(L->jmask); free(L->hmask);
+    free(L->beta); free(L->path_idx); free(L->final_idx); free(L->mid_idx); free(L->jmask); free(L->hmask);
     free(L->hb_i); free(L->hb_j); free(L->hc_j); free(L->y); free(L->J); free(L->dynw);
     free(L->H); free(L->w); free(L->v); free(L->grad);
     memset(L, 0, sizeof *L);
@@ -237,6 +238,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->hmask = calloc(nz * nz + 1, 1);
     L->path_idx = malloc(sizeof(int) * (size_t)(ph->nc + 1));
     L->final_idx = malloc(sizeof(int) * (size_t)(ph->nc + 1));
+    L->mid_idx = malloc(sizeof(int) * (size_t)(ph->nx + 1));
     L->y = malloc(sizeof(double) * np * ny);
     L->J = malloc(sizeof(double) * np * ny * nz);
     L->dynw = malloc(sizeof(double) * np * (size_t)ph->nx);
@@ -244,7 +246,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->w = malloc(sizeof(double) * ny);
     L->v = malloc(sizeof(double) * nz);
     L->grad = malloc(sizeof(double) * nz);
-    if (!L->beta || !L->jmask || !L->hmask || !L->path_idx || !L->final_idx || !L->y || !L->J || !L->dynw ||
+    if (!L->beta || !L->jmask || !L->hmask || !L->path_idx || !L->final_idx || !L->mid_idx || !L->y || !L->J || !L->dynw ||
         !L->H || !L->w || !L->v || !L->grad)
         return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: phase %d: out of memory (%zu points, nz %zu)", p, np, nz);
     set_quadrature(L, o->settings.transcription, ph->intervals);
@@ -254,6 +256,14 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     for (int j = 0; j < ph->nc; j++) {
         if (isfinite(ph->c_lo[j]) || isfinite(ph->c_hi[j])) L->path_idx[L->npath++] = j;
         if (isfinite(ph->cf_lo[j]) || isfinite(ph->cf_hi[j])) L->final_idx[L->nfinal++] = j;
+    }
+    L->nmid = 0;
+    if (o->settings.transcription == TLDR_TRAPEZOID && o->settings.bound_midpoints)
+        for (int i = 0; i < ph->nx; i++)
+            if (isfinite(ph->x_lo[i]) || isfinite(ph->x_hi[i])) L->mid_idx[L->nmid++] = i;
+    for (int m = 0; m < TLDR_OCP_NSUB; m++) {
+        const double sf = (m + 1.0) / (TLDR_OCP_NSUB + 1.0), n = ph->intervals;
+        L->midset[m] = (defect_set){{1, 0, 0}, {(sf - 0.5 * sf * sf) / n, 0.5 * sf * sf / n, 0}};
     }
     tldr_status st = build_hessian_pattern(ph, L, err);
     if (st != TLDR_OK) return st;
@@ -266,6 +276,8 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     *row += L->npoints * L->npath;
     L->row_final0 = *row;
     *row += L->nfinal;
+    L->row_mid0 = *row;
+    *row += ph->intervals * TLDR_OCP_NSUB * L->nmid;
     return TLDR_OK;
 }
 
@@ -402,6 +414,13 @@ static void refresh_bounds(tldr_ocp *o)
                 o->g_hi[r] = ph->c_hi[c];
                 double b[2] = {ph->c_lo[c], ph->c_hi[c]};
                 o->g_scale[r] = auto_scale(ph->c_scale[c], b, 2);
+            }
+        for (int k = 0; k < ph->intervals * TLDR_OCP_NSUB; k++)
+            for (int j = 0; j < L->nmid; j++) {
+                int r = L->row_mid0 + k * L->nmid + j, i = L->mid_idx[j];
+                o->g_lo[r] = ph->x_lo[i];
+                o->g_hi[r] = ph->x_hi[i];
+                o->g_scale[r] = o->x_scale[L->var_z0 + i];
             }
         for (int j = 0; j < L->nfinal; j++) {
             int r = L->row_final0 + j, c = L->final_idx[j];

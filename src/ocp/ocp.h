@@ -53,6 +53,10 @@ typedef struct tldr_ocp tldr_ocp; /* opaque */
 typedef struct tldr_ocp_settings {
     tldr_transcription transcription;
     double obj_scale; /* 0: 1 */
+    /* Trapezoid: also bound the quadratic state interpolant at every interval midpoint (default 1). Without it a
+     * state bound holds at the nodes only, and the interpolated schedule can overshoot it between them by up to
+     * h |delta f| / 8. (Hermite–Simpson bounds its midpoints anyway: they are collocation points.) */
+    int bound_midpoints;
 } tldr_ocp_settings;
 
 void tldr_ocp_settings_default(tldr_ocp_settings *s);

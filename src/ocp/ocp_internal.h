@@ -22,6 +22,13 @@ typedef struct phase_layout {
     int row_path0;             /* point q, path j at row_path0 + q * npath + j */
     int nfinal, *final_idx;    /* outputs bounded at the final point only */
     int row_final0;
+    /* Trapezoid only: bounds on the quadratic state interpolant inside each interval, at fractions s = 1/4, 1/2, 3/4:
+     * x(s) = x_a + h ((s - s^2/2) f_a + (s^2/2) f_b), for states with a finite bound, so the exported (interpolated)
+     * schedule respects them between nodes too. */
+#define TLDR_OCP_NSUB 3
+    int nmid, *mid_idx;        /* bounded states */
+    defect_set midset[TLDR_OCP_NSUB]; /* alpha = (1, 0), gamma = ((s - s^2/2)/N, (s^2/2)/N) */
+    int row_mid0;              /* interval k, sub-point m, bounded state j at row_mid0 + (k * NSUB + m) * nmid + j */
     unsigned char *jmask, *hmask; /* model masks */
     int nhb, *hb_i, *hb_j;     /* Hessian block pattern within a point (lower triangle, i >= j) */
     int nhc, *hc_j;            /* z columns coupled with T in the Hessian */

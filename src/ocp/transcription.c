@@ -145,6 +145,18 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
                 g[L->row_path0 + q * L->npath + j] = L->y[(size_t)q * L->ny + nx + L->path_idx[j]];
         for (int j = 0; j < L->nfinal; j++)
             g[L->row_final0 + j] = L->y[(size_t)(L->npoints - 1) * L->ny + nx + L->final_idx[j]];
+        for (int k = 0; k < ph->intervals && L->nmid; k++)
+            for (int m = 0; m < TLDR_OCP_NSUB; m++)
+                for (int j = 0; j < L->nmid; j++) {
+                    const int i = L->mid_idx[j];
+                    double v = 0;
+                    for (int off = 0; off < 2; off++) {
+                        const int q = k + off;
+                        v += L->midset[m].alpha[off] * point_z(o, L, x, q)[i] +
+                             T * L->midset[m].gamma[off] * L->y[(size_t)q * L->ny + i];
+                    }
+                    g[L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + j] = v;
+                }
     }
     for (int k = 0; k < o->nlinks; k++) {
         const ocp_link *lk = &o->links[k];
@@ -164,6 +176,30 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
         n++;                                                   \
     } while (0)
 
+/* One row sum_o alpha_o x_{q+o}[i] + T sum_o gamma_o f_{q+o}[i] (q = stride k): T column first, then each point's
+ * columns. Structure (row/col) or values; returns the number of entries. */
+static int emit_linear_dyn_row(const phase_layout *L, const defect_set *d, int noffsets, int k, int stride, int i,
+                               int r, double T, int *row, int *col, double *values)
+{
+    const int nz = L->nz;
+    int n = 0;
+    double dT = 0;
+    if (values)
+        for (int off = 0; off < noffsets; off++) dT += d->gamma[off] * L->y[(size_t)(stride * k + off) * L->ny + i];
+    EMIT(r, L->var_T, dT);
+    for (int off = 0; off < noffsets; off++) {
+        int q = stride * k + off, c0 = L->var_z0 + q * nz;
+        const unsigned char *mrow = L->jmask + (size_t)i * nz;
+        const double *Jrow = values ? L->J + ((size_t)q * L->ny + i) * nz : NULL;
+        for (int j = 0; j < nz; j++) {
+            int lin = (j == i && d->alpha[off] != 0), dyn = (mrow[j] && d->gamma[off] != 0);
+            if (!lin && !dyn) continue;
+            EMIT(r, c0 + j, values ? (lin ? d->alpha[off] : 0) + (dyn ? T * d->gamma[off] * Jrow[j] : 0) : 0);
+        }
+    }
+    return n;
+}
+
 void tldr_ocp_jac_walk(tldr_ocp *o, const double *x, int *row, int *col, double *values, int *count)
 {
     int n = 0;
@@ -175,24 +211,9 @@ void tldr_ocp_jac_walk(tldr_ocp *o, const double *x, int *row, int *col, double 
         for (int k = 0; k < ph->intervals; k++)
             for (int s = 0; s < L->nsets; s++) {
                 const defect_set *d = &L->sets[s];
-                for (int i = 0; i < nx; i++) {
-                    int r = L->row_def0 + (k * L->nsets + s) * nx + i;
-                    double dT = 0;
-                    if (values)
-                        for (int off = 0; off < L->noffsets; off++)
-                            dT += d->gamma[off] * L->y[(size_t)(L->stride * k + off) * L->ny + i];
-                    EMIT(r, L->var_T, dT);
-                    for (int off = 0; off < L->noffsets; off++) {
-                        int q = L->stride * k + off, c0 = L->var_z0 + q * nz;
-                        const unsigned char *mrow = L->jmask + (size_t)i * nz;
-                        const double *Jrow = values ? L->J + ((size_t)q * L->ny + i) * nz : NULL;
-                        for (int j = 0; j < nz; j++) {
-                            int lin = (j == i && d->alpha[off] != 0), dyn = (mrow[j] && d->gamma[off] != 0);
-                            if (!lin && !dyn) continue;
-                            EMIT(r, c0 + j, values ? (lin ? d->alpha[off] : 0) + (dyn ? T * d->gamma[off] * Jrow[j] : 0) : 0);
-                        }
-                    }
-                }
+                for (int i = 0; i < nx; i++)
+                    n += emit_linear_dyn_row(L, d, L->noffsets, k, L->stride, i, L->row_def0 + (k * L->nsets + s) * nx + i,
+                                             T, row ? row + n : NULL, col ? col + n : NULL, values ? values + n : NULL);
             }
         for (int q = 0; q < L->npoints; q++)
             for (int jj = 0; jj < L->npath; jj++) {
@@ -209,6 +230,12 @@ void tldr_ocp_jac_walk(tldr_ocp *o, const double *x, int *row, int *col, double 
             for (int j = 0; j < nz; j++)
                 if (mrow[j]) EMIT(r, c0 + j, values ? Jrow[j] : 0);
         }
+        for (int k = 0; k < ph->intervals; k++)
+            for (int m = 0; m < TLDR_OCP_NSUB; m++)
+                for (int jj = 0; jj < L->nmid; jj++)
+                    n += emit_linear_dyn_row(L, &L->midset[m], 2, k, 1, L->mid_idx[jj],
+                                             L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + jj, T,
+                                             row ? row + n : NULL, col ? col + n : NULL, values ? values + n : NULL);
     }
     for (int k = 0; k < o->nlinks; k++) {
         const ocp_link *lk = &o->links[k];
@@ -313,6 +340,14 @@ static tldr_status eval_h(void *ctx, const double *x, int new_x, double sigma, c
                     for (int i = 0; i < nx; i++) dw[i] += lam[i] * d->gamma[off];
                 }
             }
+        for (int k = 0; k < ph->intervals; k++)
+            for (int m = 0; m < TLDR_OCP_NSUB; m++)
+                for (int jj = 0; jj < L->nmid; jj++) {
+                    const double lam = lambda[L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + jj];
+                    const int i = L->mid_idx[jj];
+                    for (int off = 0; off < 2; off++)
+                        L->dynw[(size_t)(k + off) * nx + i] += lam * L->midset[m].gamma[off];
+                }
         for (int q = 0; q < L->npoints; q++) {
             st = point_hessian(o, p, ph, L, x, q, sigma, lambda, err);
             if (st != TLDR_OK) return st;

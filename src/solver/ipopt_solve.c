@@ -31,6 +31,8 @@ void tldr_solver_settings_default(tldr_solver_settings *s)
     s->print_level = 0;
     s->derivative_test_tol = 1e-5;
     s->warm_mu_init = 1e-4;
+    s->mumps_pivot_order = 0;
+    s->mumps_mem_percent = 100;
 }
 
 const char *tldr_solver_ipopt_message(int st)
@@ -157,6 +159,8 @@ static int set_options(IpoptProblem p, const tldr_solver_settings *s, int has_sc
     ok &= AddIpoptStrOption(p, "option_file_name", ""); /* an ipopt.opt in the cwd must not change results */
     ok &= AddIpoptStrOption(p, "sb", "yes");
     ok &= AddIpoptStrOption(p, "linear_solver", "mumps");
+    ok &= AddIpoptIntOption(p, "mumps_pivot_order", s->mumps_pivot_order);
+    ok &= AddIpoptIntOption(p, "mumps_mem_percent", s->mumps_mem_percent);
     ok &= AddIpoptNumOption(p, "tol", s->tol);
     ok &= AddIpoptNumOption(p, "acceptable_tol", s->acceptable_tol);
     ok &= AddIpoptIntOption(p, "max_iter", s->max_iter);

@@ -19,6 +19,13 @@ typedef struct tldr_solver_settings {
     double derivative_test_tol; /* relative tolerance of the derivative test, default 1e-5 */
     int warm_start;         /* 1: use the given multipliers (warm_start_init_point yes); default 0 */
     double warm_mu_init;    /* barrier parameter to restart from when warm starting, default 1e-4 */
+    /* MUMPS ordering, default 0 (AMD). Ipopt's default (7, automatic) picks SCOTCH on larger KKT systems, and
+     * Debian's SCOTCH seeds its random generator per run: the iterates, iteration counts and results then differ
+     * from run to run. A fixed ordering keeps solves reproducible (same binary, same input, same answer). */
+    int mumps_pivot_order;
+    /* MUMPS workspace head-room in percent, default 100 (Ipopt's 1000 makes MUMPS clear a 10x workspace at every
+     * factorisation, which dominated the rod problems' run time; Ipopt still grows it when MUMPS asks). */
+    int mumps_mem_percent;
     FILE *progress;         /* if non-NULL, one line per iteration: iter, objective, inf_pr, inf_du, mu */
 } tldr_solver_settings;
 

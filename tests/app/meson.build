@@ -8,3 +8,7 @@ test('solve_roll', executable('test_solve_roll', 'test_solve_roll.c', include_di
 test('paper_cmd', executable('test_paper_cmd', 'test_paper_cmd.c', include_directories : test_inc,
   dependencies : [app_dep]), protocol : 'tap', suite : 'model-paper')
 # --- end paper block ---
+# --- lead: rod tasks ---
+test('rod_tasks', executable('test_rod_tasks', 'test_rod_tasks.c', include_directories : test_inc,
+  dependencies : [app_dep]), protocol : 'tap', suite : 'app', timeout : 300)
+# --- end lead block ---

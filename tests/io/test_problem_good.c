@@ -43,6 +43,7 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (!same_double(a->robot.rods.stroke_m, b->robot.rods.stroke_m)) return "robot.rods.stroke";
     if (!same_double(a->robot.rods.max_speed_mps, b->robot.rods.max_speed_mps)) return "robot.rods.max_speed";
     if (!same_double(a->robot.rods.max_force_N, b->robot.rods.max_force_N)) return "robot.rods.max_force";
+    if (!same_double(a->robot.rods.max_accel_mps2, b->robot.rods.max_accel_mps2)) return "robot.rods.max_accel";
     if (!same_double(a->world.friction.sphere, b->world.friction.sphere)) return "world.friction.sphere";
     if (!same_double(a->world.friction.tip, b->world.friction.tip)) return "world.friction.tip";
     if (!same_double(a->task.target_roll_rad, b->task.target_roll_rad)) return "task.target_roll";

@@ -26,4 +26,8 @@ foreach t : ['physics', 'relations']
       dependencies : [model_dep, sundials_dep, m_dep], include_directories : test_inc),
     protocol : 'tap', suite : 'model-consistent', timeout : 60)
 endforeach
+test('consistent_implicit',
+  executable('test_consistent_implicit', 'test_consistent_implicit.c',
+    dependencies : [model_dep, m_dep], include_directories : test_inc),
+  protocol : 'tap', suite : 'model-implicit', timeout : 60)
 # --- end consistent block ---

@@ -1,7 +1,8 @@
 /* The transcription's exact derivatives against central finite differences of the NLP itself, at random points:
  * constraint Jacobian (from eval_g), objective gradient (from eval_f) and Lagrangian Hessian (from the gradient and
  * Jacobian). Covers both transcriptions, two linked phases with free durations, Lagrange terms on states,
- * controls and nonlinear outputs (linear and quadratic weights), path rows and final-point rows.
+ * controls and nonlinear outputs (linear and quadratic weights), path rows, final-point rows and the trapezoid's
+ * midpoint-interpolant state bounds.
  * Entries outside the declared sparsity must vanish in the finite differences. */
 #include <math.h>
 #include <stdio.h>
@@ -119,6 +120,7 @@ static void run(tldr_transcription tr)
     a->lag_lin[3] = 0.4; a->lag_quad[3] = 0.8; /* output a v, linear and quadratic */
     a->lag_lin[1] = -0.2;                    /* state v, linear */
     a->c_lo[0] = -5; a->c_hi[0] = 5;         /* path row on a v */
+    a->x_lo[1] = -3; a->x_hi[1] = 3;         /* bounded state: trapezoid adds midpoint-interpolant rows */
     b->lag_quad[3] = 2.0;
     b->lag_quad[0] = 0.5;                    /* state p, quadratic */
     b->cf_lo[0] = -1; b->cf_hi[0] = 1;       /* final-point row */

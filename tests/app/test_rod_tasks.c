@@ -1,0 +1,173 @@
+/* Rod tasks end to end (YAML text -> contact-implicit OCP -> homotopy -> solution), checked after the fact:
+ * - every bound and path constraint holds at the collocation points (1e-6 of its scale), and at 10x the collocation
+ *   resolution through the transcription's interpolant within 1e-2 of its scale for states and controls (the
+ *   trapezoid also bounds its state interpolant at quarter points) and 5e-2 for path outputs. Measured at N = 20:
+ *   about 4e-3 (states) and 2.3e-2 (the relaxed complementarity lambda_i vt_i at a contact change). Closing this
+ *   gap to 1e-4 needs mesh refinement near contact changes or jerk-limited rods (not done yet);
+ * - the roll reaches its target at rest, and some rod really pushed (sequencing is an output);
+ * - a leverage-only roll never has a rod pushing on the ground and still reaches its target;
+ * - the rod report (contact intervals, peak forces) agrees with the schedule. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/rod_plots.h"
+#include "app/solve.h"
+#include "model/consistent.h"
+#include "tap.h"
+
+static const char *base_yaml =
+    "name: t\n"
+    "robot:\n"
+    "  radius: 0.4\n"
+    "  mass: 25.0\n"
+    "  rods: {count: 10, stroke: 0.1, max_speed: 0.1, max_force: 50.0, moving_mass: 0.1}\n"
+    "task:\n"
+    "  type: roll\n"
+    "  target_roll: 0.5\n"
+    "  leverage_only: %s\n"
+    "horizon: 60\n"
+    "regularization: %g\n"
+    "transcription:\n"
+    "  method: %s\n  intervals: 20\n";
+
+typedef struct worst { double between, between_out, at_points; char what_between[128], what_out[128], what_points[128]; } worst;
+
+static void note_kind(worst *w, double viol, double scale, int at_point, int output, const char *what, double t)
+{
+    double v = viol / scale;
+    if (at_point && v > w->at_points) {
+        w->at_points = v;
+        snprintf(w->what_points, sizeof w->what_points, "%s at t = %.4f s", what, t);
+    } else if (!at_point && !output && v > w->between) {
+        w->between = v;
+        snprintf(w->what_between, sizeof w->what_between, "%s at t = %.4f s", what, t);
+    } else if (!at_point && output && v > w->between_out) {
+        w->between_out = v;
+        snprintf(w->what_out, sizeof w->what_out, "%s at t = %.4f s", what, t);
+    }
+}
+
+static void note(worst *w, double viol, double scale, int at_point, const char *what, double t)
+{
+    note_kind(w, viol, scale, at_point, 0, what, t);
+}
+
+static void note_out(worst *w, double viol, double scale, int at_point, const char *what, double t)
+{
+    note_kind(w, viol, scale, at_point, 1, what, t);
+}
+
+/* Checks bounds of states, controls and the constrained outputs at t; lower/upper from the OCP phase. */
+static void check_at(const tldr_solve_report *rep, double t, int at_point, worst *w)
+{
+    tldr_phase *ph = tldr_ocp_phase(rep->ocp, 0);
+    const tldr_model *m = &rep->model;
+    double x[64], u[64], y[512];
+    int p;
+    tldr_error err;
+    tldr_solution_eval(&rep->solution, t, &p, x, u, &err);
+    m->ops->eval(m, x, u, y, &err);
+    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
+    const double Mg = cp->M * cp->g;
+    for (int i = 0; i < m->nx; i++) {
+        double sc = i < 2 ? 1.0 : (i < 2 + cp->K ? cp->l_max : cp->v_max);
+        note(w, fmax(ph->x_lo[i] - x[i], x[i] - ph->x_hi[i]), sc, at_point, m->ops->var_info(m, TLDR_VAR_STATE, i).name, t);
+    }
+    for (int i = 0; i < m->nu; i++) {
+        double sc = i < cp->K ? 1.0 : Mg;
+        note(w, fmax(ph->u_lo[i] - u[i], u[i] - ph->u_hi[i]), sc, at_point, m->ops->var_info(m, TLDR_VAR_CONTROL, i).name, t);
+    }
+    for (int j = 0; j < m->nc; j++) {
+        if (!isfinite(ph->c_lo[j]) && !isfinite(ph->c_hi[j])) continue;
+        const char *nm = m->ops->var_info(m, TLDR_VAR_OUTPUT, j).name;
+        double sc = strncmp(nm, "gap", 3) == 0 ? cp->r : strncmp(nm, "lamgap", 6) == 0 ? Mg * cp->r
+                  : strncmp(nm, "lam_vt", 6) == 0 ? Mg * cp->v_max : strncmp(nm, "F_", 2) == 0 ? cp->F_max : Mg;
+        double c = y[m->nx + j];
+        note_out(w, fmax(ph->c_lo[j] - c, c - ph->c_hi[j]), sc, at_point, nm, t);
+    }
+}
+
+static const char *method = "trapezoid";
+static double reg = 1e-4;
+
+static int solve(const char *leverage, tldr_problem *p, tldr_solve_report *rep)
+{
+    char text[2048];
+    snprintf(text, sizeof text, base_yaml, leverage, reg, method);
+    tldr_error err = {0};
+    if (tldr_problem_parse_string(text, "rod-test", p, &err) != TLDR_OK) {
+        tap_diag("parse: %s", err.msg);
+        return 0;
+    }
+    tldr_status st = tldr_app_solve(p, NULL, rep, &err);
+    if (st != TLDR_OK) tap_diag("solve: %s", err.msg);
+    return st == TLDR_OK;
+}
+
+static void resample_check(const tldr_solve_report *rep, const char *what)
+{
+    const tldr_phase_solution *ps = &rep->solution.phases[0];
+    worst w = {0, 0, 0, "", "", ""};
+    for (int q = 0; q < ps->npoints; q++) check_at(rep, ps->t[q], 1, &w);
+    const int n = 10 * ps->intervals;
+    for (int k = 0; k <= n; k++) check_at(rep, ps->t0_s + ps->duration_s * k / n, k % 10 == 0, &w);
+    tap_diag("%s: worst relative violation between points: states/controls %.2e (%s), outputs %.2e (%s); at points "
+             "%.2e (%s)", what, w.between, w.what_between, w.between_out, w.what_out, w.at_points, w.what_points);
+    tap_ok(w.at_points <= 1e-6, "%s: constraints hold at the collocation points (worst %.2e of scale)", what, w.at_points);
+    tap_ok(w.between <= 1e-2, "%s: state/control bounds within 1e-2 of scale at 10x resolution (worst %.2e)", what,
+           w.between);
+    tap_ok(w.between_out <= 5e-2, "%s: path constraints within 5e-2 of scale at 10x resolution (worst %.2e)", what,
+           w.between_out);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc > 1) method = argv[1];
+    if (argc > 2) reg = atof(argv[2]);
+    tldr_problem p;
+    tldr_solve_report rep;
+    /* contact-implicit roll */
+    int ok = solve("false", &p, &rep);
+    tap_ok(ok, "rod roll 0.5 rad: solved (%d iterations over %d homotopy steps, %.2f s)", rep.solver.iterations,
+           rep.nsteps, rep.solver.solve_seconds);
+    if (ok) {
+        const tldr_phase_solution *ps = &rep.solution.phases[0];
+        const double *xf = ps->x + (size_t)(ps->npoints - 1) * ps->nx;
+        tap_close(xf[0], 0.5, 1e-8, "reaches the target roll");
+        tap_ok(fabs(xf[1]) < 1e-8, "ends at rest (theta_dot = %.2e)", xf[1]);
+        tap_diag("final time %.6f s, objective %.9f", rep.solution.final_time_s, rep.solution.objective);
+        resample_check(&rep, "rod roll");
+        tldr_rod_usage use[TLDR_CONSISTENT_MAX_RODS];
+        tldr_error err;
+        const double thr = 1e-3 * 25.0 * 9.81;
+        tldr_rod_usage_of(&rep, thr, use, 10, &err);
+        int pushing = 0;
+        double peak = 0;
+        for (int i = 0; i < 10; i++) {
+            pushing += use[i].ncontacts > 0;
+            peak = fmax(peak, use[i].peak_force_N);
+        }
+        tap_ok(pushing >= 1, "%d rods pushed at some time: the optimiser chose the sequence", pushing);
+        tap_ok(peak <= 50.0 * (1 + 1e-6), "peak actuator force %.4f N within max_force", peak);
+    }
+    tldr_solve_report_free(&rep);
+
+    /* leverage-only roll */
+    ok = solve("true", &p, &rep);
+    tap_ok(ok, "leverage-only roll 0.5 rad: solved (%d iterations, %.2f s)", rep.solver.iterations,
+           rep.solver.solve_seconds);
+    if (ok) {
+        const tldr_phase_solution *ps = &rep.solution.phases[0];
+        double lam_max = 0;
+        for (int q = 0; q < ps->npoints; q++)
+            for (int i = 0; i < 10; i++) lam_max = fmax(lam_max, ps->u[(size_t)q * ps->nu + tldr_consistent_iu_lambda(10, i)]);
+        tap_ok(lam_max == 0.0, "no rod ever pushes on the ground (max lambda %.3g N)", lam_max);
+        tap_close(ps->x[(size_t)(ps->npoints - 1) * ps->nx], 0.5, 1e-8, "leverage alone reaches the target roll");
+        tap_diag("leverage: final time %.6f s", rep.solution.final_time_s);
+        resample_check(&rep, "leverage roll");
+    }
+    tldr_solve_report_free(&rep);
+    return tap_done();
+}
