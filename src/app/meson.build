@@ -2,6 +2,7 @@ app_sources = files(
   'solve.c',
   'task_roll_ideal.c',
   'task_roll_rods.c',
+  'task_roll_paper.c',
   'results.c',
   'plots.c',
   'rod_plots.c',

@@ -25,8 +25,9 @@ tldr_status tldr_app_build_task(const tldr_problem *p, tldr_solve_report *rep, t
     if (st != TLDR_OK) return st;
     switch (p->task.type) {
     case TLDR_TASK_ROLL:
-        st = p->model == TLDR_MODEL_CONSISTENT ? tldr_task_roll_rods(p, rep, err)
-                                               : tldr_task_roll_ideal_push(p, rep, err);
+        if (p->model == TLDR_MODEL_CONSISTENT) st = tldr_task_roll_rods(p, rep, err);
+        else if (p->model == TLDR_MODEL_IDEAL_PUSH) st = tldr_task_roll_ideal_push(p, rep, err);
+        else st = tldr_task_roll_paper(p, rep, err);
         break;
     default:
         return tldr_error_set(err, TLDR_ERR_INPUT, "%s: unknown task", p->source_path);

@@ -9,6 +9,9 @@ tldr_status tldr_task_roll_ideal_push(const tldr_problem *p, tldr_solve_report *
 /* roll with the consistent rod model, contact-implicit (task_roll_rods.c) */
 tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
 
+/* roll with the paper-faithful model, printed or corrected (task_roll_paper.c) */
+tldr_status tldr_task_roll_paper(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
+
 /* Registers output `out` of phase `phase` as relaxed: its upper bound is eps * scale at each homotopy step. */
 tldr_status tldr_task_add_relaxed(tldr_solve_report *rep, int phase, int out, double scale, tldr_error *err);
 

@@ -314,7 +314,7 @@ static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, c
     case K_WORLD: return load_world(c, kn, v, p);
     case K_TASK: return load_task(c, kn, v, p);
     case K_MODEL:
-        TRY(pv_enum(c, kn, v, path, &tldr_model_kind_names, &tldr_planned_model_names, &e));
+        TRY(pv_enum(c, kn, v, path, &tldr_model_kind_names, NULL, &e));
         p->model = (tldr_model_kind)e;
         return TLDR_OK;
     case K_LIMITS: return load_limits(c, kn, v, p);
@@ -374,10 +374,10 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
     if (!seen[K_TASK]) return pv_fail(c, doc_line, doc_col, "missing required section task (type, distance)");
     if (!seen[K_MODEL] && p->robot.rods.given) p->model = TLDR_MODEL_CONSISTENT;
     const yt_node *model_key = seen[K_MODEL] ? seen[K_MODEL] : seen[K_ROBOT];
-    if (p->model == TLDR_MODEL_CONSISTENT) {
+    if (p->model != TLDR_MODEL_IDEAL_PUSH) {
         if (!p->robot.rods.given)
-            return pv_fail(c, model_key->line, model_key->col,
-                           "model consistent needs robot.rods (count, stroke, max_force, ...)");
+            return pv_fail(c, model_key->line, model_key->col, "model %s needs robot.rods (count, stroke, max_force, ...)",
+                           tldr_model_kind_name(p->model));
         if (seen[K_LIMITS])
             return pv_fail(c, seen[K_LIMITS]->line, seen[K_LIMITS]->col,
                            "limits.max_force is for model ideal-push; with rods use robot.rods.max_force");

@@ -2,8 +2,7 @@
 #include "io/problem_names.h"
 
 static const char *const task_types[] = {"roll"};
-static const char *const models[] = {"ideal-push", "consistent"};
-static const char *const planned_models[] = {"paper", "paper-corrected"};
+static const char *const models[] = {"ideal-push", "consistent", "paper", "paper-corrected"};
 static const char *const objectives[] = {"min_time", "min_effort"};
 static const char *const transcriptions[] = {"trapezoid", "hermite-simpson"};
 static const char *const hessians[] = {"exact", "limited-memory"};
@@ -13,7 +12,6 @@ static const char *const linear_solvers[] = {"mumps"};
 #define TABLE(a) {a, sizeof a / sizeof a[0]}
 const name_table tldr_task_type_names = TABLE(task_types);
 const name_table tldr_model_kind_names = TABLE(models);
-const name_table tldr_planned_model_names = TABLE(planned_models);
 const name_table tldr_objective_kind_names = TABLE(objectives);
 const name_table tldr_transcription_kind_names = TABLE(transcriptions);
 const name_table tldr_hessian_kind_names = TABLE(hessians);

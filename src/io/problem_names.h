@@ -20,7 +20,6 @@ extern const name_table tldr_hessian_kind_names;
 extern const name_table tldr_linear_solver_names;
 
 /* Models the format knows about but this version cannot solve yet: accepted by no key, named in messages. */
-extern const name_table tldr_planned_model_names;
 
 const char *tldr_hessian_kind_name(tldr_hessian_kind k);
 

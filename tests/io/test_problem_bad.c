@@ -53,9 +53,8 @@ static const bad_case cases[] = {
     {"print_level.yaml", 11, 16, "solver.print_level must be an integer in 0..12 (got 13)"},
     {"max_iter_negative.yaml", 11, 13, "solver.max_iter must be an integer >= 0 (got -1)"},
     {"model_typo.yaml", 10, 8, "unknown model \"consistant\" (did you mean \"consistent\"?); accepted: ideal-push, "
-                               "consistent (paper, paper-corrected will come in a later version)"},
-    {"model_planned.yaml", 10, 8, "model \"paper-corrected\" is not yet available for solve in this version (it will "
-                                  "come in a later version); available: ideal-push, consistent"},
+                               "consistent, paper, paper-corrected"},
+    {"paper_no_rods.yaml", 10, 1, "model paper-corrected needs robot.rods (count, stroke, max_force, ...)"},
     {"method_typo.yaml", 11, 11, "unknown transcription.method \"hermite_simpson\" (did you mean "
                                  "\"hermite-simpson\"?); accepted: trapezoid, hermite-simpson"},
     {"hessian_bad.yaml", 11, 12, "unknown solver.hessian \"bfgs\"; accepted: exact, limited-memory"},
@@ -152,7 +151,7 @@ static void check_string_errors(void)
         {"robot: {radius: 0.4, mass: 25, Mass: 3}\n",
          "mem:1:32: unknown key robot.Mass (did you mean \"mass\"?); accepted keys in robot: radius, mass, inertia, rods"},
         {"model: |\n  ideal-push\n", "mem:1:8: unknown model \"ideal-push\\x0A\" (did you mean \"ideal-push\"?); "
-                                  "accepted: ideal-push, consistent (paper, paper-corrected will come in a later version)"},
+                                  "accepted: ideal-push, consistent, paper, paper-corrected"},
         {"solver: {derivative_test: 1}\n", "mem:1:27: solver.derivative_test must be true or false (got 1)"},
         {"{robot: 1}: 2\n", "mem:1:1: keys in the top level must be plain words (got a mapping as a key)"},
         {"name: \"a\\0b\"\n", "mem:1:7: name \"a\\x00b\" contains a NUL character"},
