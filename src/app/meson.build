@@ -1,7 +1,9 @@
 app_sources = files(
   'solve.c',
   'task_roll_ideal.c',
+  'rod_phase.c',
   'task_roll_rods.c',
+  'task_climb.c',
   'task_roll_paper.c',
   'results.c',
   'plots.c',

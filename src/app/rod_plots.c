@@ -30,59 +30,94 @@ static int find(const tldr_model *m, tldr_var_kind kind, const char *fmt, int i)
     return tldr_model_find(m, kind, name);
 }
 
+static const tldr_model *phase_model(const tldr_solve_report *rep, int p)
+{
+    return tldr_ocp_phase(rep->ocp, p)->model;
+}
+
+static int total_points(const tldr_solve_report *rep)
+{
+    int n = 0;
+    for (int p = 0; p < rep->solution.nphases; p++) n += rep->solution.phases[p].npoints + 1;
+    return n;
+}
+
 tldr_status tldr_rod_usage_of(const tldr_solve_report *rep, double threshold_N, tldr_rod_usage *usage, int K,
                               tldr_error *err)
 {
-    const tldr_model *m = &rep->model;
-    const tldr_phase_solution *ps = &rep->solution.phases[0];
-    for (int i = 0; i < K; i++) {
-        tldr_rod_usage *u = &usage[i];
-        memset(u, 0, sizeof *u);
-        int il = find(m, TLDR_VAR_CONTROL, "lambda_%d", i), iF = find(m, TLDR_VAR_OUTPUT, "F_%d", i);
-        int ie = find(m, TLDR_VAR_STATE, "l_%d", i);
-        if (il < 0 || iF < 0 || ie < 0) return tldr_error_set(err, TLDR_ERR_INVALID, "report: rod %d not in the model", i);
-        int on = 0;
-        for (int q = 0; q < ps->npoints; q++) {
-            double lam = value_at(ps, TLDR_VAR_CONTROL, il, q);
-            u->peak_lambda_N = fmax(u->peak_lambda_N, lam);
-            u->peak_force_N = fmax(u->peak_force_N, fabs(value_at(ps, TLDR_VAR_OUTPUT, iF, q)));
-            u->max_extension_m = fmax(u->max_extension_m, value_at(ps, TLDR_VAR_STATE, ie, q));
-            int now = lam > threshold_N;
-            if (now && !on && u->ncontacts < TLDR_MAX_CONTACTS) u->start_s[u->ncontacts++] = ps->t[q];
-            if (now && u->ncontacts) u->end_s[u->ncontacts - 1] = ps->t[q];
-            on = now;
+    for (int i = 0; i < K; i++) memset(&usage[i], 0, sizeof usage[i]);
+    for (int p = 0; p < rep->solution.nphases; p++) {
+        const tldr_model *m = phase_model(rep, p);
+        const tldr_phase_solution *ps = &rep->solution.phases[p];
+        for (int i = 0; i < K; i++) {
+            tldr_rod_usage *u = &usage[i];
+            int il = find(m, TLDR_VAR_CONTROL, "lambda_%d", i), iF = find(m, TLDR_VAR_OUTPUT, "F_%d", i);
+            int ie = find(m, TLDR_VAR_STATE, "l_%d", i);
+            if (il < 0 || iF < 0 || ie < 0)
+                return tldr_error_set(err, TLDR_ERR_INVALID, "report: rod %d not in the phase %d model", i, p);
+            int on = u->ncontacts > 0 && p > 0 && u->end_s[u->ncontacts - 1] >= ps->t0_s; /* continues across */
+            for (int q = 0; q < ps->npoints; q++) {
+                double lam = value_at(ps, TLDR_VAR_CONTROL, il, q);
+                u->peak_lambda_N = fmax(u->peak_lambda_N, lam);
+                u->peak_force_N = fmax(u->peak_force_N, fabs(value_at(ps, TLDR_VAR_OUTPUT, iF, q)));
+                u->max_extension_m = fmax(u->max_extension_m, value_at(ps, TLDR_VAR_STATE, ie, q));
+                int now = lam > threshold_N;
+                if (now && !on && u->ncontacts < TLDR_MAX_CONTACTS) u->start_s[u->ncontacts++] = ps->t[q];
+                if (now && u->ncontacts) u->end_s[u->ncontacts - 1] = ps->t[q];
+                on = now;
+            }
         }
     }
     return TLDR_OK;
 }
 
-/* One chart with a series per listed output/state (fmt with %d for rods, or a plain name with count 1). */
+/* Values of variable `name` (kind) over all phases, NaN between phases and where a phase lacks it. */
+static int gather(const tldr_solve_report *rep, tldr_var_kind kind, const char *name, double *t, double *v)
+{
+    int n = 0, found = 0;
+    for (int p = 0; p < rep->solution.nphases; p++) {
+        const tldr_phase_solution *ps = &rep->solution.phases[p];
+        int idx = tldr_model_find(phase_model(rep, p), kind, name);
+        found |= idx >= 0;
+        for (int q = 0; q < ps->npoints; q++, n++) {
+            t[n] = ps->t[q];
+            v[n] = idx >= 0 ? value_at(ps, kind, idx, q) : NAN;
+        }
+        t[n] = ps->t[ps->npoints - 1];
+        v[n++] = NAN;
+    }
+    return found ? n : 0;
+}
+
+/* One chart with a series per listed variable (fmt with %d for rods, or a plain name with count 1). */
 static tldr_status family_chart(const tldr_solve_report *rep, tldr_var_kind kind, const char *fmt, int count,
                                 const char *label, const char *unit, const char *title, tldr_svg_canvas *cv,
                                 double y0, tldr_error *err)
 {
-    const tldr_model *m = &rep->model;
-    const tldr_phase_solution *ps = &rep->solution.phases[0];
-    double *t = ps->t, *v = malloc(sizeof(double) * (size_t)ps->npoints);
-    if (!v) return tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory");
+    const int np = total_points(rep);
+    double *t = malloc(sizeof(double) * (size_t)np), *v = malloc(sizeof(double) * (size_t)np);
     tldr_svg_chart *ch = NULL;
-    tldr_status st = tldr_svg_chart_create(&ch, err);
+    tldr_status st = (t && v) ? tldr_svg_chart_create(&ch, err) : tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory");
     if (st == TLDR_OK && title) st = tldr_svg_chart_title(ch, title, err);
     if (st == TLDR_OK) st = tldr_svg_chart_xlabel(ch, "t", "s", err);
     if (st == TLDR_OK) st = tldr_svg_chart_ylabel(ch, label, unit, err);
-    tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_OUTSIDE_RIGHT);
+    if (st == TLDR_OK) tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_OUTSIDE_RIGHT);
+    int series = 0;
     for (int i = 0; i < count && st == TLDR_OK; i++) {
-        int idx = find(m, kind, fmt, i);
-        if (idx < 0) { st = tldr_error_set(err, TLDR_ERR_INVALID, "plot: no variable '%s' (%d)", fmt, i); break; }
-        for (int q = 0; q < ps->npoints; q++) v[q] = value_at(ps, kind, idx, q);
-        char name[64];
-        if (count > 1) snprintf(name, sizeof name, "rod %d", i);
-        else snprintf(name, sizeof name, "%s", m->ops->var_info(m, kind, idx).name);
+        char name[64], legend[64];
+        snprintf(name, sizeof name, fmt, i);
+        int n = gather(rep, kind, name, t, v);
+        if (n == 0) continue;
+        if (count > 1) snprintf(legend, sizeof legend, "rod %d", i);
+        else snprintf(legend, sizeof legend, "%s", name);
         tldr_svg_style s = {.color = palette[i % 10], .width_px = 1.6};
-        st = tldr_svg_chart_add_series(ch, name, t, v, (size_t)ps->npoints, &s, err);
+        st = tldr_svg_chart_add_series(ch, legend, t, v, (size_t)n, &s, err);
+        series++;
     }
+    if (st == TLDR_OK && series == 0) st = tldr_error_set(err, TLDR_ERR_INVALID, "plot: no variable '%s'", fmt);
     if (st == TLDR_OK) st = tldr_svg_chart_render(ch, cv, 0, y0, PANEL_W, PANEL_H, err);
     tldr_svg_chart_free(ch);
+    free(t);
     free(v);
     return st;
 }
@@ -94,31 +129,51 @@ static tldr_status save_panels(tldr_svg_canvas *cv, const char *dir, const char 
     return tldr_svg_canvas_save(cv, path, err);
 }
 
-/* Friction use |T_s| / (mu_s N_s) as a derived series. */
-static tldr_status support_chart(const tldr_solve_report *rep, tldr_svg_canvas *cv, double y0, tldr_error *err)
+/* Support normal force and friction use: |T_s| / (mu_s N_s) while rolling, |R_t| / (mu_E R_n) on the edge. */
+static tldr_status support_chart(const tldr_solve_report *rep, const char *title, tldr_svg_canvas *cv, double y0,
+                                 tldr_error *err)
 {
-    const tldr_model *m = &rep->model;
-    const tldr_phase_solution *ps = &rep->solution.phases[0];
-    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
-    int iN = find(m, TLDR_VAR_OUTPUT, "N_s", 0), iT = find(m, TLDR_VAR_OUTPUT, "T_s", 0);
-    double *use = malloc(sizeof(double) * (size_t)ps->npoints);
-    if (!use) return tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory");
-    for (int q = 0; q < ps->npoints; q++) {
-        double N = value_at(ps, TLDR_VAR_OUTPUT, iN, q), T = value_at(ps, TLDR_VAR_OUTPUT, iT, q);
-        use[q] = (cp && cp->mu_s > 0 && N > 0) ? fabs(T) / (cp->mu_s * N) : NAN;
+    const tldr_consistent_params *cp = &rep->rods;
+    const int np = total_points(rep);
+    double *t = malloc(sizeof(double) * (size_t)np), *N = malloc(sizeof(double) * (size_t)np);
+    double *use = malloc(sizeof(double) * (size_t)np);
+    if (!t || !N || !use) { free(t); free(N); free(use); return tldr_error_set(err, TLDR_ERR_NOMEM, "plot: out of memory"); }
+    int n = 0;
+    for (int p = 0; p < rep->solution.nphases; p++) {
+        const tldr_model *m = phase_model(rep, p);
+        const tldr_phase_solution *ps = &rep->solution.phases[p];
+        int iN = find(m, TLDR_VAR_OUTPUT, "N_s", 0), iT = find(m, TLDR_VAR_OUTPUT, "T_s", 0);
+        double mu = cp->mu_s;
+        if (iN < 0) { iN = find(m, TLDR_VAR_OUTPUT, "R_n", 0); iT = find(m, TLDR_VAR_OUTPUT, "R_t", 0); mu = cp->mu_E; }
+        for (int q = 0; q < ps->npoints; q++, n++) {
+            double nv = iN >= 0 ? value_at(ps, TLDR_VAR_OUTPUT, iN, q) : NAN, tv = iT >= 0 ? value_at(ps, TLDR_VAR_OUTPUT, iT, q) : NAN;
+            t[n] = ps->t[q];
+            N[n] = nv;
+            use[n] = (mu > 0 && nv > 0) ? fabs(tv) / (mu * nv) : NAN;
+        }
+        t[n] = ps->t[ps->npoints - 1];
+        N[n] = use[n] = NAN;
+        n++;
     }
-    tldr_svg_chart *ch = NULL;
-    tldr_status st = tldr_svg_chart_create(&ch, err);
-    if (st == TLDR_OK) st = tldr_svg_chart_xlabel(ch, "t", "s", err);
-    if (st == TLDR_OK) st = tldr_svg_chart_ylabel(ch, "sphere friction use |T_s|/(μ_s N_s)", NULL, err);
-    if (st == TLDR_OK) st = tldr_svg_chart_yrange(ch, 0.0, 1.05, err);
-    tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_NONE);
-    tldr_svg_style s = {.color = "#d62728"};
-    if (st == TLDR_OK) st = tldr_svg_chart_add_series(ch, "friction use", ps->t, use, (size_t)ps->npoints, &s, err);
-    if (st == TLDR_OK) st = tldr_svg_chart_add_hline(ch, 1.0, "cone limit", NULL, err);
-    if (st == TLDR_OK) st = tldr_svg_chart_render(ch, cv, 0, y0, PANEL_W, PANEL_H, err);
-    tldr_svg_chart_free(ch);
-    free(use);
+    tldr_status st = TLDR_OK;
+    for (int panel = 0; panel < 2 && st == TLDR_OK; panel++) {
+        tldr_svg_chart *ch = NULL;
+        st = tldr_svg_chart_create(&ch, err);
+        if (st == TLDR_OK && panel == 0 && title) st = tldr_svg_chart_title(ch, title, err);
+        if (st == TLDR_OK) st = tldr_svg_chart_xlabel(ch, "t", "s", err);
+        if (st == TLDR_OK)
+            st = panel == 0 ? tldr_svg_chart_ylabel(ch, "support normal force (N_s rolling, R_n on the edge)", "N", err)
+                            : tldr_svg_chart_ylabel(ch, "friction use |T|/(μ N)", NULL, err);
+        if (st == TLDR_OK && panel == 1) st = tldr_svg_chart_yrange(ch, 0.0, 1.05, err);
+        if (st == TLDR_OK) tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_NONE);
+        tldr_svg_style s = {.color = panel ? "#d62728" : "#1f77b4"};
+        if (st == TLDR_OK)
+            st = tldr_svg_chart_add_series(ch, panel ? "friction use" : "normal force", t, panel ? use : N, (size_t)n, &s, err);
+        if (st == TLDR_OK && panel == 1) st = tldr_svg_chart_add_hline(ch, 1.0, "cone limit", NULL, err);
+        if (st == TLDR_OK) st = tldr_svg_chart_render(ch, cv, 0, y0 + panel * PANEL_H, PANEL_W, PANEL_H, err);
+        tldr_svg_chart_free(ch);
+    }
+    free(t); free(N); free(use);
     return st;
 }
 
@@ -126,8 +181,8 @@ static tldr_status support_chart(const tldr_solve_report *rep, tldr_svg_canvas *
  * contacts marked) and the time. Each frame is centred on the sphere; the x of its centre is printed. */
 static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, const char *path, tldr_error *err)
 {
-    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
-    if (!cp) return tldr_error_set(err, TLDR_ERR_INVALID, "motion plot: not a consistent-model solution");
+    if (!rep->has_rods) return tldr_error_set(err, TLDR_ERR_INVALID, "motion plot: not a rod-model solution");
+    const tldr_consistent_params *cp = &rep->rods;
     const int K = cp->K;
     const double fw = 220, fh = 240, scale = 160.0 / (2 * (cp->r + cp->l_max)); /* px per m */
     tldr_svg_canvas *cv;
@@ -140,16 +195,26 @@ static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, co
     const tldr_svg_paint ground = {"#555555", 2, NULL, NULL, 0}, shell = {"#1f77b4", 2, "#dbe9f6", NULL, 0};
     const tldr_svg_paint rod = {"#333333", 2.5, NULL, NULL, 0}, push = {"#d62728", 3.5, NULL, NULL, 0};
     const tldr_svg_paint frame = {"#cccccc", 1, NULL, "4 3", 0};
-    int ilam0 = tldr_consistent_iu_lambda(K, 0);
+    const int ilam0 = tldr_consistent_iu_lambda(K, 0);
+    (void)nx;
     for (int f = 0; f < FRAMES && st == TLDR_OK; f++) {
         double t = s->final_time_s * f / (FRAMES - 1), u[128];
         int ph;
         st = tldr_solution_eval(s, t, &ph, x, u, err);
         if (st != TLDR_OK) break;
-        (void)nx;
-        const double theta = x[0], cx_m = cp->x0 + cp->r * theta;
+        const double theta = x[0];
+        const int on_edge = tldr_model_find(phase_model(rep, ph), TLDR_VAR_OUTPUT, "R_n") >= 0;
+        const double phi = tldr_consistent_edge_phi0(cp) - (theta - tldr_consistent_edge_theta(cp));
+        const double cx_m = on_edge ? cp->x_e - cp->r * sin(phi) : cp->x0 + cp->r * theta;
+        const double cy_m = on_edge ? cp->h + cp->r * cos(phi) : cp->r;
         const double ox = fw * f + fw / 2, gy = 40 + fh - 20; /* frame centre x, ground y [px] */
-        const double cy = gy - cp->r * scale;
+        const double cy = gy - cy_m * scale;
+        if (rep->climb) { /* the step, to scale, clipped to the frame */
+            const tldr_svg_paint step = {"#555555", 1.5, "#bbbbbb", NULL, 0};
+            double sx = ox + (cp->x_e - cx_m) * scale, right = fw * (f + 1) - 8;
+            if (sx < right && (st = tldr_svg_rect(cv, fmax(sx, fw * f + 8), gy - cp->h * scale, right - fmax(sx, fw * f + 8),
+                                                  cp->h * scale, &step, err)) != TLDR_OK) break;
+        }
         if ((st = tldr_svg_rect(cv, fw * f + 4, 40, fw - 8, fh - 4, &frame, err)) != TLDR_OK) break;
         if ((st = tldr_svg_line(cv, fw * f + 8, gy, fw * (f + 1) - 8, gy, &ground, err)) != TLDR_OK) break;
         if ((st = tldr_svg_circle(cv, ox, cy, cp->r * scale, &shell, err)) != TLDR_OK) break;
@@ -201,8 +266,7 @@ tldr_status tldr_rod_plots_write(const tldr_solve_report *rep, const char *title
     if (st != TLDR_OK) return st;
 
     if ((st = tldr_svg_canvas_create(PANEL_W, 2 * PANEL_H, &cv, err)) != TLDR_OK) return st;
-    st = family_chart(rep, TLDR_VAR_OUTPUT, "N_s", 1, "sphere normal force N_s", "N", title, cv, 0, err);
-    if (st == TLDR_OK) st = support_chart(rep, cv, PANEL_H, err);
+    st = support_chart(rep, title, cv, 0, err);
     if (st == TLDR_OK) st = save_panels(cv, dir, "support.svg", err);
     tldr_svg_canvas_free(cv);
     if (st != TLDR_OK) return st;

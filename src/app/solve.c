@@ -24,6 +24,7 @@ tldr_status tldr_app_build_task(const tldr_problem *p, tldr_solve_report *rep, t
     tldr_status st = tldr_ocp_create(&rep->ocp, &os, err);
     if (st != TLDR_OK) return st;
     switch (p->task.type) {
+    case TLDR_TASK_CLIMB: st = tldr_task_climb(p, rep, err); break;
     case TLDR_TASK_ROLL:
         if (p->model == TLDR_MODEL_CONSISTENT) st = tldr_task_roll_rods(p, rep, err);
         else if (p->model == TLDR_MODEL_IDEAL_PUSH) st = tldr_task_roll_ideal_push(p, rep, err);
@@ -89,6 +90,8 @@ tldr_status tldr_app_solve(const tldr_problem *p, const tldr_solve_options *opt,
     if (st == TLDR_OK) {
         st = tldr_ocp_extract(rep->ocp, x, &rep->solution, err);
         rep->solved = st == TLDR_OK;
+    } else if (st == TLDR_ERR_NOT_CONVERGED && p->task.type == TLDR_TASK_CLIMB) {
+        tldr_task_climb_hint(p, err);
     }
     free(x);
     return st;
@@ -101,5 +104,7 @@ void tldr_solve_report_free(tldr_solve_report *rep)
     tldr_ocp_free(rep->ocp);
     tldr_model_destroy(&rep->model);   /* may wrap physics: free the wrapper first */
     tldr_model_destroy(&rep->physics);
+    tldr_model_destroy(&rep->model_b);
+    tldr_model_destroy(&rep->physics_b);
     memset(rep, 0, sizeof *rep);
 }

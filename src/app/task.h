@@ -9,6 +9,12 @@ tldr_status tldr_task_roll_ideal_push(const tldr_problem *p, tldr_solve_report *
 /* roll with the consistent rod model, contact-implicit (task_roll_rods.c) */
 tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
 
+/* climb a step with the consistent rod model: roll to the edge (if not touching it), pivot (task_climb.c) */
+tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
+
+/* Prefixes err (a failed climb solve) with the static pivot-onset numbers, which usually explain it. */
+tldr_status tldr_task_climb_hint(const tldr_problem *p, tldr_error *err);
+
 /* roll with the paper-faithful model, printed or corrected (task_roll_paper.c) */
 tldr_status tldr_task_roll_paper(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err);
 

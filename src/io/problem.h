@@ -7,7 +7,10 @@
 
 #include "core/status.h"
 
-typedef enum tldr_task_type { TLDR_TASK_ROLL = 0 } tldr_task_type;
+typedef enum tldr_task_type {
+    TLDR_TASK_ROLL = 0, /* roll to a target angle on flat ground */
+    TLDR_TASK_CLIMB = 1 /* roll to a step, pivot on its edge, end with the centre of mass beyond the edge */
+} tldr_task_type;
 
 typedef enum tldr_model_kind {
     TLDR_MODEL_IDEAL_PUSH = 0, /* sphere rolling without slip, horizontal force at the centre */
@@ -63,6 +66,7 @@ typedef struct tldr_problem {
         struct {
             double sphere; /* world.friction.sphere mu_s >= 0 (sphere-ground), default 0.5 */
             double tip;    /* world.friction.tip mu_t >= 0 (rod tip-ground), default 0.5 */
+            double edge;   /* world.friction.edge mu_E >= 0 (sphere-step edge), default 0.9 */
         } friction;
     } world;
 
@@ -74,6 +78,11 @@ typedef struct tldr_problem {
         int target_roll_given;
         int end_at_rest;         /* task.end_at_rest: true (default) = end with zero roll and rod rates */
         int leverage_only;       /* task.leverage_only: true = no rod may touch the ground (roll by shifting mass) */
+        double step_height_m;    /* climb: task.step_height h, required, 0 < h < radius */
+        double step_distance_m;  /* climb: task.step_distance >= 0, centre travel before the sphere meets the edge
+                                    (0 = already touching it), default 0 */
+        double margin_m;         /* climb: task.margin >= 0, how far the centre of mass must end beyond the edge [m]
+                                    when the sphere lands on the top, default 0 */
     } task;
 
     tldr_model_kind model; /* model, default ideal-push */

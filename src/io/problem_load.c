@@ -36,6 +36,10 @@ void tldr_problem_defaults(tldr_problem *p)
     p->world.gravity_mps2 = DEFAULT_GRAVITY_MPS2;
     p->world.friction.sphere = 0.5;
     p->world.friction.tip = 0.5;
+    p->world.friction.edge = 0.9;
+    p->task.step_height_m = NAN;
+    p->task.step_distance_m = 0.0;
+    p->task.margin_m = 0.0;
     p->robot.rods.count = 10;
     p->robot.rods.phase_rad = 0.0;
     p->robot.rods.moving_mass_kg = 0.1;
@@ -138,14 +142,14 @@ static tldr_status load_robot(const pv_ctx *c, const yt_node *key, const yt_node
 
 static tldr_status load_friction(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"sphere", "tip"};
+    static const char *const keys[] = {"sphere", "tip", "edge"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "world.friction", keys, COUNT(keys)));
     for (size_t i = 0; i < map->n / 2; i++) {
         size_t k;
         TRY(pv_key(c, map, i, "world.friction", keys, COUNT(keys), seen, &k, path));
-        double *dst = k == 0 ? &p->world.friction.sphere : &p->world.friction.tip;
+        double *dst = k == 0 ? &p->world.friction.sphere : k == 1 ? &p->world.friction.tip : &p->world.friction.edge;
         TRY(pv_nonnegative(c, map->items[2 * i], map->items[2 * i + 1], path, NULL, dst));
     }
     return TLDR_OK;
@@ -168,7 +172,8 @@ static tldr_status load_world(const pv_ctx *c, const yt_node *key, const yt_node
 
 static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"type", "distance", "target_roll", "end_at_rest", "leverage_only"};
+    static const char *const keys[] = {"type",          "distance",    "target_roll",   "end_at_rest",
+                                       "leverage_only", "step_height", "step_distance", "margin"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "task", keys, COUNT(keys)));
@@ -191,10 +196,25 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
             p->task.target_roll_given = 1;
             break;
         case 3: TRY(pv_bool(c, kn, v, path, &p->task.end_at_rest)); break;
-        default: TRY(pv_bool(c, kn, v, path, &p->task.leverage_only)); break;
+        case 4: TRY(pv_bool(c, kn, v, path, &p->task.leverage_only)); break;
+        case 5: TRY(pv_positive(c, kn, v, path, "m", &p->task.step_height_m)); break;
+        case 6: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.step_distance_m)); break;
+        default: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.margin_m)); break;
         }
     }
-    if (!seen[0]) return missing(c, key, "task.type", "accepted: roll");
+    if (!seen[0]) return missing(c, key, "task.type", "accepted: roll, climb");
+    static const char *const roll_only[] = {NULL, "task.distance", "task.target_roll", "task.end_at_rest",
+                                            "task.leverage_only"};
+    static const char *const climb_only[] = {"task.step_height", "task.step_distance", "task.margin"};
+    if (p->task.type == TLDR_TASK_CLIMB) {
+        for (int k = 1; k <= 4; k++)
+            if (seen[k])
+                return pv_fail(c, seen[k]->line, seen[k]->col, "%s is for task roll, not climb", roll_only[k]);
+        if (!seen[5]) return missing(c, key, "task.step_height", "step height h in m, 0 < h < radius");
+        return TLDR_OK;
+    }
+    for (int k = 5; k <= 7; k++)
+        if (seen[k]) return pv_fail(c, seen[k]->line, seen[k]->col, "%s is for task climb, not roll", climb_only[k - 5]);
     if (!seen[1] && !seen[2]) return missing(c, key, "task.distance or task.target_roll", "m or rad");
     if (seen[1] && seen[2])
         return pv_fail(c, seen[2]->line, seen[2]->col,
@@ -382,6 +402,13 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
             return pv_fail(c, seen[K_LIMITS]->line, seen[K_LIMITS]->col,
                            "limits.max_force is for model ideal-push; with rods use robot.rods.max_force");
         if (!p->robot.rods.mass_radius_given) p->robot.rods.mass_radius_m = p->robot.radius_m;
+        if (p->task.type == TLDR_TASK_CLIMB && p->model != TLDR_MODEL_CONSISTENT)
+            return pv_fail(c, model_key->line, model_key->col, "task climb needs model consistent (got %s)",
+                           tldr_model_kind_name(p->model));
+        if (p->task.type == TLDR_TASK_CLIMB && !(p->task.step_height_m < p->robot.radius_m))
+            return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col,
+                           "task.step_height (%g m) must be below robot.radius (%g m) to pivot on the edge",
+                           p->task.step_height_m, p->robot.radius_m);
     } else {
         if (p->robot.rods.given)
             return pv_fail(c, model_key->line, model_key->col,
@@ -389,6 +416,8 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (p->task.leverage_only)
             return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col,
                            "task.leverage_only needs rods (model consistent)");
+        if (p->task.type == TLDR_TASK_CLIMB)
+            return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col, "task climb needs rods (model consistent)");
         if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
     }
 

@@ -1,7 +1,7 @@
 /* Enum <-> file-format names. Tables are const data (no mutable state). */
 #include "io/problem_names.h"
 
-static const char *const task_types[] = {"roll"};
+static const char *const task_types[] = {"roll", "climb"};
 static const char *const models[] = {"ideal-push", "consistent", "paper", "paper-corrected"};
 static const char *const objectives[] = {"min_time", "min_effort"};
 static const char *const transcriptions[] = {"trapezoid", "hermite-simpson"};

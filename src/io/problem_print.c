@@ -119,16 +119,23 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
     fputs("  friction:\n", out);
     number_entry(out, 4, 0, "sphere", p->world.friction.sphere, "sphere-ground coefficient");
     number_entry(out, 4, 0, "tip", p->world.friction.tip, "rod tip-ground coefficient");
+    number_entry(out, 4, 0, "edge", p->world.friction.edge, "sphere-step edge coefficient");
 
     fputs("task:\n", out);
     entry(out, 2, 0, "type", tldr_task_type_name(p->task.type), NULL);
-    if (p->task.target_roll_given)
-        number_entry(out, 2, 0, "target_roll", p->task.target_roll_rad, "rad");
-    else
-        number_entry(out, 2, 0, "distance", p->task.distance_m, "m");
-    entry(out, 2, 0, "end_at_rest", p->task.end_at_rest ? "true" : "false", NULL);
-    if (p->robot.rods.given)
-        entry(out, 2, 0, "leverage_only", p->task.leverage_only ? "true" : "false", "true: no rod touches the ground");
+    if (p->task.type == TLDR_TASK_CLIMB) {
+        number_entry(out, 2, 0, "step_height", p->task.step_height_m, "m");
+        number_entry(out, 2, 0, "step_distance", p->task.step_distance_m, "m of centre travel before the edge");
+        number_entry(out, 2, 0, "margin", p->task.margin_m, "m, final centre of mass beyond the edge");
+    } else {
+        if (p->task.target_roll_given)
+            number_entry(out, 2, 0, "target_roll", p->task.target_roll_rad, "rad");
+        else
+            number_entry(out, 2, 0, "distance", p->task.distance_m, "m");
+        entry(out, 2, 0, "end_at_rest", p->task.end_at_rest ? "true" : "false", NULL);
+        if (p->robot.rods.given)
+            entry(out, 2, 0, "leverage_only", p->task.leverage_only ? "true" : "false", "true: no rod touches the ground");
+    }
 
     entry(out, 0, 0, "model", tldr_model_kind_name(p->model), NULL);
 

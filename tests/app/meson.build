@@ -12,3 +12,12 @@ test('paper_cmd', executable('test_paper_cmd', 'test_paper_cmd.c', include_direc
 test('rod_tasks', executable('test_rod_tasks', 'test_rod_tasks.c', include_directories : test_inc,
   dependencies : [app_dep]), protocol : 'tap', suite : 'app', timeout : 300)
 # --- end lead block ---
+# --- papertask ---
+test('paper_roll', executable('test_paper_roll', 'test_paper_roll.c', include_directories : test_inc,
+  dependencies : [app_dep]), args : [meson.project_source_root() / 'problems'], protocol : 'tap',
+  suite : 'app-paper', timeout : 300)
+# --- end papertask ---
+# --- lead: climb ---
+test('climb', executable('test_climb', 'test_climb.c', include_directories : test_inc,
+  dependencies : [app_dep]), protocol : 'tap', suite : 'app', timeout : 300)
+# --- end lead block ---

@@ -66,10 +66,12 @@ static const bad_case cases[] = {
     {"rods_count.yaml", 5, 17, "robot.rods.count must be an integer in 1..32 (got 0)"},
     {"friction_negative.yaml", 8, 10, "world.friction.tip must be >= 0 (got -0.2)"},
     {"leverage_ideal.yaml", 5, 1, "task.leverage_only needs rods (model consistent)"},
+    {"climb_with_target.yaml", 9, 3, "task.target_roll is for task roll, not climb"},
+    {"climb_too_high.yaml", 6, 1, "task.step_height (0.5 m) must be below robot.radius (0.4 m) to pivot on the edge"},
     {"linear_solver.yaml", 11, 18, "unknown solver.linear_solver \"ma97\"; accepted: mumps"},
     {"objective_typo.yaml", 10, 12, "unknown objective \"min-time\" (did you mean \"min_time\"?); accepted: min_time, "
                                     "min_effort"},
-    {"task_type.yaml", 6, 9, "unknown task.type \"climb\"; accepted: roll"},
+    {"task_type.yaml", 6, 9, "unknown task.type \"jump\"; accepted: roll, climb"},
     {"bool_bad.yaml", 11, 20, "solver.derivative_test must be true or false (got maybe)"},
     {"name_bad.yaml", 1, 7, "name \"my robot\" may only contain letters, digits, '.', '_' and '-'"},
     {"name_dotdot.yaml", 1, 7, "name \"..\" must not be \".\" or \"..\""},

@@ -46,6 +46,10 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (!same_double(a->robot.rods.max_accel_mps2, b->robot.rods.max_accel_mps2)) return "robot.rods.max_accel";
     if (!same_double(a->world.friction.sphere, b->world.friction.sphere)) return "world.friction.sphere";
     if (!same_double(a->world.friction.tip, b->world.friction.tip)) return "world.friction.tip";
+    if (!same_double(a->world.friction.edge, b->world.friction.edge)) return "world.friction.edge";
+    if (!same_double(a->task.step_height_m, b->task.step_height_m)) return "task.step_height";
+    if (!same_double(a->task.step_distance_m, b->task.step_distance_m)) return "task.step_distance";
+    if (!same_double(a->task.margin_m, b->task.margin_m)) return "task.margin";
     if (!same_double(a->task.target_roll_rad, b->task.target_roll_rad)) return "task.target_roll";
     if (a->task.target_roll_given != b->task.target_roll_given) return "task.target_roll_given";
     if (a->task.end_at_rest != b->task.end_at_rest) return "task.end_at_rest";

@@ -3,7 +3,7 @@ robot:
   radius: 0.4
   mass: 25
 task:
-  type: climb
+  type: jump
   distance: 1.0
 limits:
   max_force: 10.0

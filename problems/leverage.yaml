@@ -1,0 +1,25 @@
+# Roll half a radian by leverage only: the rods never touch the ground; extending them on the forward side moves the
+# centre of mass ahead of the contact point and gravity rolls the sphere (the paper's "Leverage" section).
+name: leverage
+robot:
+  radius: 0.4              # m (paper)
+  mass: 25.0               # kg (paper)
+  inertia: 1.6             # kg m^2 (paper)
+  rods:
+    count: 10
+    phase: 0.0
+    moving_mass: 0.1       # kg per rod (paper's m_lever)
+    stroke: 0.1            # m (paper's l_max)
+    max_speed: 0.1         # m/s
+    max_force: 50.0        # N
+world:
+  gravity: 9.81            # m/s^2 (Earth)
+task:
+  type: roll
+  target_roll: 0.5         # rad
+  end_at_rest: true
+  leverage_only: true      # no rod may push on the ground
+objective: min_time
+horizon: 60.0
+transcription:
+  intervals: 40

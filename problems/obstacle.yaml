@@ -1,0 +1,32 @@
+# Climb a 6 cm step on the Moon: roll 0.2 m to the step, stop against the edge, pivot over it with the rods.
+# Which rod pushes when is decided by the optimiser (contact-implicit, homotopy on the complementarity relaxation).
+name: obstacle
+robot:
+  radius: 0.4              # m (paper: r_m = 0.4 m)
+  mass: 25.0               # kg (paper)
+  inertia: 1.6             # kg m^2 = 2/5 m r^2 (paper's solid ball)
+  rods:
+    count: 10              # ceil(2 pi / zeta_max) = 10 rods give continuous pushing for a 0.1 m stroke
+    phase: 0.0             # rad, rod 0 points straight down at the start
+    moving_mass: 0.1       # kg per rod (paper's m_lever)
+    stroke: 0.1            # m (paper's l_max); a climb needs stroke > step height
+    max_speed: 0.1         # m/s (our choice: a small linear actuator)
+    max_accel: 1.0         # m/s^2 (our choice)
+    max_force: 50.0        # N (our choice; the static force to start the pivot from rest is 42 N here)
+world:
+  gravity: 1.62            # m/s^2, the Moon
+  friction:
+    sphere: 0.5            # regolith on the shell (our choice)
+    tip: 0.0               # rod feet on low-friction skids: forward tip friction pushes the sphere along the edge,
+                           # and with 0.1 the climb needs twice the force (measured), with 0.2 it is infeasible
+    edge: 0.9              # shell on the rock edge (our choice)
+task:
+  type: climb
+  step_height: 0.06        # m
+  step_distance: 0.2       # m the centre travels before the sphere touches the edge
+  margin: 0.0              # m: the centre of mass ends at or beyond the edge when the sphere lands on the top
+objective: min_time
+horizon: 60.0              # s, upper bound on each phase's duration
+transcription:
+  method: trapezoid
+  intervals: 20            # per phase (roll to the edge, pivot)

@@ -1,0 +1,140 @@
+/* Shared rod-phase setup for the contact-implicit rod tasks (see task_roll_rods.c for the formulation). */
+#include "app/rod_phase.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "model/consistent_implicit.h"
+#include "model/product_outputs.h"
+
+int tldr_rod_out(const tldr_model *m, const char *fmt, int i)
+{
+    char name[64];
+    snprintf(name, sizeof name, fmt, i);
+    return tldr_model_find(m, TLDR_VAR_OUTPUT, name);
+}
+
+void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
+{
+    tldr_consistent_params_default(cp);
+    cp->r = p->robot.radius_m;
+    cp->M = p->robot.mass_kg;
+    cp->I0 = p->robot.inertia_kgm2;
+    cp->g = p->world.gravity_mps2;
+    cp->K = p->robot.rods.count;
+    cp->phase = p->robot.rods.phase_rad;
+    cp->m_r = p->robot.rods.moving_mass_kg;
+    cp->rho0 = p->robot.rods.mass_radius_m;
+    cp->l_max = p->robot.rods.stroke_m;
+    cp->v_max = p->robot.rods.max_speed_mps;
+    cp->F_max = p->robot.rods.max_force_N;
+    cp->mu_s = p->world.friction.sphere;
+    cp->mu_t = p->world.friction.tip;
+    cp->mu_E = p->world.friction.edge;
+    cp->x0 = 0.0;
+    if (p->task.type == TLDR_TASK_CLIMB) {
+        cp->h = p->task.step_height_m;
+        /* the sphere meets the edge after its centre travels step_distance: x_e - sqrt(2 r h - h^2) = step_distance */
+        cp->x_e = p->task.step_distance_m + sqrt(2.0 * cp->r * cp->h - cp->h * cp->h);
+    }
+}
+
+tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_support_mode mode, tldr_model *physics,
+                                   tldr_model *model, tldr_error *err)
+{
+    tldr_status st = tldr_consistent_implicit_create(physics, cp, mode, err);
+    if (st != TLDR_OK) return st;
+    const int K = cp->K;
+    /* products lambda_i * vt_i (a tip may push only while it sticks or slides backward) */
+    tldr_product_def defs[TLDR_CONSISTENT_MAX_RODS];
+    for (int i = 0; i < K; i++) {
+        defs[i] = (tldr_product_def){{TLDR_VAR_CONTROL, tldr_consistent_iu_lambda(K, i)},
+                                     {TLDR_VAR_OUTPUT, tldr_rod_out(physics, "vt_%d", i)}, "", "W"};
+        snprintf(defs[i].name, sizeof defs[i].name, "lam_vt_%d", i);
+    }
+    return tldr_product_model_create(model, physics, defs, K, err);
+}
+
+tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
+                                       tldr_solve_report *rep, int phase, tldr_phase *ph, const tldr_model *m,
+                                       tldr_error *err)
+{
+    const int K = cp->K;
+    const double r = cp->r, Mg = cp->M * cp->g;
+    const int lever = p->task.leverage_only;
+    tldr_status st;
+    ph->x_scale[0] = 1.0;
+    ph->x_scale[1] = 1.0;
+    for (int i = 0; i < K; i++) {
+        int il = tldr_consistent_ix_l(K, i), iv = tldr_consistent_ix_ldot(K, i);
+        ph->x_lo[il] = 0.0;
+        ph->x_hi[il] = cp->l_max;
+        ph->x_lo[iv] = -cp->v_max;
+        ph->x_hi[iv] = cp->v_max;
+    }
+    /* controls: ldd_i, lambda_i, T_i, then the acceleration theta_ddot */
+    const double lam_max = 10.0 * Mg; /* far above any useful push; keeps the NLP bounded */
+    const double a_ref = cp->v_max * cp->v_max / cp->l_max;
+    for (int i = 0; i < K; i++) {
+        int ia = tldr_consistent_iu_ldd(K, i), il = tldr_consistent_iu_lambda(K, i), it = tldr_consistent_iu_T(K, i);
+        ph->u_scale[ia] = a_ref;
+        ph->u_lo[ia] = -p->robot.rods.max_accel_mps2;
+        ph->u_hi[ia] = p->robot.rods.max_accel_mps2;
+        ph->u_lo[il] = 0.0;
+        ph->u_hi[il] = lever ? 0.0 : lam_max;
+        ph->u_lo[it] = lever ? 0.0 : -cp->mu_t * lam_max;
+        ph->u_hi[it] = lever ? 0.0 : cp->mu_t * lam_max;
+        ph->u_scale[il] = ph->u_scale[it] = Mg;
+        ph->u_guess[il] = ph->u_guess[it] = 0.0;
+    }
+    const int ith = tldr_consistent_implicit_iu_theta_ddot(K, mode), ie = tldr_consistent_implicit_ic_eom_theta();
+    ph->u_scale[ith] = cp->g / r;
+    ph->u_guess[ith] = 0.0;
+    ph->c_lo[ie] = ph->c_hi[ie] = 0.0; /* the equation of motion */
+    ph->c_scale[ie] = Mg * r;
+    /* per-rod path outputs */
+    for (int i = 0; i < K; i++) {
+        int g = tldr_rod_out(m, "gap_%d", i), F = tldr_rod_out(m, "F_%d", i), lg = tldr_rod_out(m, "lamgap_%d", i);
+        int tc = tldr_rod_out(m, "tip_cone_m_%d", i), lv = tldr_rod_out(m, "lam_vt_%d", i);
+        ph->c_lo[g] = 0.0;
+        ph->c_scale[g] = r;
+        ph->c_lo[F] = -cp->F_max;
+        ph->c_hi[F] = cp->F_max;
+        if (lever) continue;
+        ph->c_lo[tc] = ph->c_hi[tc] = 0.0; /* T_i = mu_t lambda_i */
+        ph->c_scale[tc] = Mg;
+        ph->c_hi[lg] = 1.0; /* set per homotopy step */
+        ph->c_scale[lg] = Mg * r;
+        ph->c_hi[lv] = 1.0;
+        ph->c_scale[lv] = Mg * cp->v_max;
+        if ((st = tldr_task_add_relaxed(rep, phase, lg, Mg * r, err)) != TLDR_OK) return st;
+        if ((st = tldr_task_add_relaxed(rep, phase, lv, Mg * cp->v_max, err)) != TLDR_OK) return st;
+    }
+    /* objective */
+    double unit;
+    if (p->objective == TLDR_OBJ_MIN_TIME) {
+        ph->mayer_duration = 1.0;
+        ph->duration_lo_s = 0.0;
+        ph->duration_hi_s = p->horizon_s;
+        ph->duration_scale_s = 10.0;
+        unit = 1.0; /* s */
+    } else {
+        for (int i = 0; i < K; i++) ph->lag_quad[m->nx + m->nu + tldr_rod_out(m, "F_%d", i)] = 1.0; /* N^2 s */
+        unit = cp->F_max * cp->F_max;
+    }
+    /* regulariser: w * unit * integral sum (ldd_i / a_ref)^2 dt / (1 s) */
+    for (int i = 0; i < K; i++)
+        ph->lag_quad[m->nx + tldr_consistent_iu_ldd(K, i)] = p->regularization * unit / (a_ref * a_ref);
+    return TLDR_OK;
+}
+
+void tldr_rod_homotopy_steps(const tldr_problem *p, tldr_solve_report *rep)
+{
+    rep->nsteps = 0;
+    if (!rep->nrelaxed) return;
+    double e = p->contact.eps_start;
+    while (rep->nsteps < TLDR_MAX_HOMOTOPY && e >= p->contact.eps_final * (1 - 1e-9)) {
+        rep->eps[rep->nsteps++] = e;
+        e /= 10.0;
+    }
+}

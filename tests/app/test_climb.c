@@ -1,0 +1,82 @@
+/* Climbing a step: the pivot phase ends on the top with the centre of mass beyond the edge, the edge reaction stays
+ * in its cone, and the pre-solve physics checks turn hopeless climbs into clear messages (exit status 1). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "app/solve.h"
+#include "model/consistent.h"
+#include "tap.h"
+
+static const char *yaml =
+    "name: climb-test\n"
+    "robot:\n"
+    "  radius: 0.4\n"
+    "  mass: 25.0\n"
+    "  rods: {count: 10, stroke: %g, max_force: %g, moving_mass: 0.1}\n"
+    "world:\n"
+    "  gravity: 1.62\n"
+    "  friction: {sphere: 0.5, tip: 0.0, edge: 0.9}\n"
+    "task:\n"
+    "  type: climb\n"
+    "  step_height: 0.06\n"
+    "  step_distance: %g\n"
+    "horizon: 60\n"
+    "transcription:\n"
+    "  intervals: 20\n";
+
+static tldr_status run(double stroke, double force, double distance, tldr_solve_report *rep, tldr_error *err)
+{
+    char text[2048];
+    snprintf(text, sizeof text, yaml, stroke, force, distance);
+    tldr_problem p;
+    tldr_status st = tldr_problem_parse_string(text, "climb-test", &p, err);
+    if (st != TLDR_OK) return st;
+    return tldr_app_solve(&p, NULL, rep, err);
+}
+
+static int out(const tldr_model *m, const char *name) { return tldr_model_find(m, TLDR_VAR_OUTPUT, name); }
+
+int main(void)
+{
+    tldr_solve_report rep;
+    tldr_error err = {0};
+    tldr_status st = run(0.1, 50.0, 0.0, &rep, &err);
+    tap_ok(st == TLDR_OK, "climb from the edge, Moon, 50 N: solved (%s; %d iterations, %.2f s)", err.msg,
+           rep.solver.iterations, rep.solver.solve_seconds);
+    if (st == TLDR_OK) {
+        const tldr_consistent_params *cp = &rep.rods;
+        const tldr_phase_solution *ps = &rep.solution.phases[rep.solution.nphases - 1];
+        const tldr_model *m = tldr_ocp_phase(rep.ocp, rep.solution.nphases - 1)->model;
+        const double *xf = ps->x + (size_t)(ps->npoints - 1) * ps->nx;
+        const double phi_end = tldr_consistent_edge_phi0(cp) - (xf[0] - tldr_consistent_edge_theta(cp));
+        tap_ok(fabs(phi_end) < 1e-8, "ends on the top of the step (phi = %.2e rad)", phi_end);
+        const double xcm = ps->c[(size_t)(ps->npoints - 1) * ps->nc + out(m, "x_cm")];
+        tap_ok(xcm >= cp->x_e - 1e-7, "centre of mass ends beyond the edge (x_cm - x_e = %.4g m)", xcm - cp->x_e);
+        double rn_min = INFINITY, cone_min = INFINITY, clear_min = INFINITY;
+        for (int q = 0; q < ps->npoints; q++) {
+            const double *c = ps->c + (size_t)q * ps->nc;
+            rn_min = fmin(rn_min, c[out(m, "R_n")]);
+            cone_min = fmin(cone_min, fmin(c[out(m, "edge_cone_m")], c[out(m, "edge_cone_p")]));
+            clear_min = fmin(clear_min, c[out(m, "sphere_clear")]);
+        }
+        const double Mg = cp->M * cp->g;
+        tap_ok(rn_min >= -1e-6 * Mg, "edge pushes (min R_n = %.4g N)", rn_min);
+        tap_ok(cone_min >= -1e-6 * Mg, "edge reaction inside its friction cone (min margin %.4g N)", cone_min);
+        tap_ok(clear_min >= -1e-8, "sphere stays off the lower ground while pivoting (min clearance %.3g m)", clear_min);
+        tap_diag("climb from the edge: final time %.6f s, objective %.9f", rep.solution.final_time_s, rep.solution.objective);
+    }
+    tldr_solve_report_free(&rep);
+
+    /* pre-solve checks: clear messages, no solver run */
+    st = run(0.1, 10.0, 0.0, &rep, &err);
+    tap_ok(st == TLDR_ERR_INFEASIBLE && tldr_status_exit_code(st) == 1 && strstr(err.msg, "needs at least") &&
+               strstr(err.msg, "max_force is 10.0 N") && rep.solver.iterations == 0,
+           "max_force below the static pivot-onset force: refused before solving (%s)", err.msg);
+    tldr_solve_report_free(&rep);
+    st = run(0.05, 50.0, 0.0, &rep, &err);
+    tap_ok(st == TLDR_ERR_INFEASIBLE && strstr(err.msg, "must exceed task.step_height"),
+           "stroke below the step height: refused (%s)", err.msg);
+    tldr_solve_report_free(&rep);
+    return tap_done();
+}
