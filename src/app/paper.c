@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "core/atomic_file.h"
+#include "model/consistent.h"
 #include "model/geometry.h"
 #include "model/paper.h"
 
@@ -180,6 +181,11 @@ static tldr_status leverage_rows(FILE *out, tldr_error *err)
     row(out, "mu_rs = 1: leverage always rolls forward", "holds", holds(mu1_ok[0]), holds(mu1_ok[1]), "(u-17)");
     row(out, "mu_rs = 0: forward only for zeta >= 3pi/2", "holds", holds(mu0_ok[0]), holds(mu0_ok[1]),
         "eq:y0PositiveTranslatioLeverage");
+    /* the same question in the consistent rigid-body model: Coulomb friction needed by a leverage roll from rest */
+    double mu_c = NAN, zeta_c = NAN;
+    TRY(tldr_consistent_leverage_onset_friction(0.4, 25.0, 1.6, 9.81, 0.1, 0.9, 1e-3, &mu_c, &zeta_c, err));
+    snprintf(note, sizeof note, "consistent model: max |T_s|/N_s rolling from rest, reached at zeta = %.4f rad", zeta_c);
+    row(out, "friction a leverage roll needs (consistent model)", "0.012", num(&nb, mu_c), "-", note);
     return TLDR_OK;
 }
 

@@ -164,6 +164,7 @@ static void test_paper_cmd(const char *dir)
     tap_ok(table && strstr(table, "2.2866"), "table shows the printed closed form 2.2866");
     tap_ok(table && strstr(table, "0.0112466") && strstr(table, "0.160686"), "table shows mu_min 0.0112466/0.1606869");
     tap_ok(table && strstr(table, "5.99281") && strstr(table, "15.0616"), "table shows the no-slip values");
+    tap_ok(table && strstr(table, "0.0062860"), "table shows the consistent model's leverage friction 0.0062861 next to the paper's 0.012");
     tap_ok(table && count(table, "FAILS") == 1, "table reports exactly one failing check (printed mu = 0)");
     tap_ok(table && strstr(table, "0.8092223") && strstr(table, "6.607273"), "table shows the ODE travel times");
     free(table);
