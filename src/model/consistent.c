@@ -12,6 +12,7 @@
 #include "model/consistent.h"
 
 #include "model/consistent_gen.h"
+#include "model/consistent_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -546,24 +547,7 @@ tldr_status tldr_consistent_model_create(tldr_model *m, const tldr_consistent_pa
         d->gidx[3] = 3 + 2 * K;
         d->gidx[4] = d->nx + 3 * K;
     }
-    for (int i = 0; i < K; i++) d->alpha[i] = p->phase + 2.0 * 3.14159265358979323846 * i / K;
-    double *P = d->P;
-    P[TLDR_CGEN_P_R] = p->r;
-    P[TLDR_CGEN_P_M] = p->M;
-    P[TLDR_CGEN_P_I0] = p->I0;
-    P[TLDR_CGEN_P_G] = p->g;
-    P[TLDR_CGEN_P_M_R] = p->m_r;
-    P[TLDR_CGEN_P_RHO0] = p->rho0;
-    P[TLDR_CGEN_P_MU_S] = p->mu_s;
-    P[TLDR_CGEN_P_MU_T] = p->mu_t;
-    P[TLDR_CGEN_P_MU_E] = p->mu_E;
-    P[TLDR_CGEN_P_X_E] = p->x_e;
-    P[TLDR_CGEN_P_H] = p->h;
-    P[TLDR_CGEN_P_C_R] = p->c_r;
-    P[TLDR_CGEN_P_OMEGA_EPS] = p->omega_eps;
-    P[TLDR_CGEN_P_X0] = p->x0;
-    P[TLDR_CGEN_P_PHIE] = tldr_consistent_edge_phi0(p) + tldr_consistent_edge_theta(p);
-    P[TLDR_CGEN_P_M_TOT] = p->M + K * p->m_r;
+    tldr_consistent_pack(p, d->P, d->alpha);
     int nn = d->nx + d->nu + d->nc;
     d->names = calloc((size_t)nn, NAME_LEN);
     d->units = calloc((size_t)nn, sizeof *d->units);
@@ -580,6 +564,27 @@ tldr_status tldr_consistent_model_create(tldr_model *m, const tldr_consistent_pa
     m->nu = d->nu;
     m->nc = d->nc;
     return TLDR_OK;
+}
+
+void tldr_consistent_pack(const tldr_consistent_params *p, double *P, double *alpha)
+{
+    for (int i = 0; i < p->K; i++) alpha[i] = p->phase + 2.0 * 3.14159265358979323846 * i / p->K;
+    P[TLDR_CGEN_P_R] = p->r;
+    P[TLDR_CGEN_P_M] = p->M;
+    P[TLDR_CGEN_P_I0] = p->I0;
+    P[TLDR_CGEN_P_G] = p->g;
+    P[TLDR_CGEN_P_M_R] = p->m_r;
+    P[TLDR_CGEN_P_RHO0] = p->rho0;
+    P[TLDR_CGEN_P_MU_S] = p->mu_s;
+    P[TLDR_CGEN_P_MU_T] = p->mu_t;
+    P[TLDR_CGEN_P_MU_E] = p->mu_E;
+    P[TLDR_CGEN_P_X_E] = p->x_e;
+    P[TLDR_CGEN_P_H] = p->h;
+    P[TLDR_CGEN_P_C_R] = p->c_r;
+    P[TLDR_CGEN_P_OMEGA_EPS] = p->omega_eps;
+    P[TLDR_CGEN_P_X0] = p->x0;
+    P[TLDR_CGEN_P_PHIE] = tldr_consistent_edge_phi0(p) + tldr_consistent_edge_theta(p);
+    P[TLDR_CGEN_P_M_TOT] = p->M + p->K * p->m_r;
 }
 
 int tldr_consistent_model_is(const tldr_model *m)
