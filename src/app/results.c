@@ -116,22 +116,51 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
     fprintf(f, "\n}\n");
 }
 
+/* reference.json: only what a re-run reproduces (no timings, no iteration counts), so shipped problems' committed
+ * results do not churn. summary.json holds the run-specific figures and is not committed. */
+static void write_reference(FILE *f, const tldr_problem *p, const tldr_solve_report *rep)
+{
+    fprintf(f, "{\n  \"problem\": ");
+    json_string(f, p->name);
+    fprintf(f, ",\n  \"status\": ");
+    json_string(f, rep->solver.status_name);
+    fprintf(f, ",\n  \"model\": ");
+    json_string(f, tldr_model_kind_name(p->model));
+    fprintf(f, ",\n  \"task\": ");
+    json_string(f, tldr_task_type_name(p->task.type));
+    fprintf(f, ",\n  \"objective_kind\": ");
+    json_string(f, tldr_objective_kind_name(p->objective));
+    fprintf(f, ",\n  \"objective\": %.12g", rep->solution.objective);
+    fprintf(f, ",\n  \"final_time\": %.12g", rep->solution.final_time_s);
+    fprintf(f, ",\n  \"transcription\": ");
+    json_string(f, tldr_transcription_kind_name(p->transcription.method));
+    fprintf(f, ",\n  \"intervals\": %d,\n  \"phases\": %d\n}\n", p->transcription.intervals, rep->solution.nphases);
+}
+
 tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_report *rep, const char *dir,
                                    tldr_error *err)
 {
     if (!rep->solved) return tldr_error_set(err, TLDR_ERR_INVALID, "results: nothing to write (not solved)");
     tldr_status st = tldr_mkdir_p(dir, err);
     if (st != TLDR_OK) return st;
-    char path_csv[4096], path_json[4096];
+    char path_csv[4096], path_json[4096], path_ref[4096];
     snprintf(path_csv, sizeof path_csv, "%s/schedule.csv", dir);
     snprintf(path_json, sizeof path_json, "%s/summary.json", dir);
-    tldr_atomic_file csv, json;
+    snprintf(path_ref, sizeof path_ref, "%s/reference.json", dir);
+    tldr_atomic_file csv, json, ref;
     if ((st = tldr_atomic_open(&csv, path_csv, err)) != TLDR_OK) return st;
     if ((st = tldr_atomic_open(&json, path_json, err)) != TLDR_OK) { tldr_atomic_abort(&csv); return st; }
+    if ((st = tldr_atomic_open(&ref, path_ref, err)) != TLDR_OK) {
+        tldr_atomic_abort(&csv);
+        tldr_atomic_abort(&json);
+        return st;
+    }
     write_schedule(csv.fp, rep);
     write_summary(json.fp, p, rep);
-    if ((st = tldr_atomic_commit(&csv, err)) != TLDR_OK) { tldr_atomic_abort(&json); return st; }
-    if ((st = tldr_atomic_commit(&json, err)) != TLDR_OK) return st;
+    write_reference(ref.fp, p, rep);
+    if ((st = tldr_atomic_commit(&csv, err)) != TLDR_OK) { tldr_atomic_abort(&json); tldr_atomic_abort(&ref); return st; }
+    if ((st = tldr_atomic_commit(&json, err)) != TLDR_OK) { tldr_atomic_abort(&ref); return st; }
+    if ((st = tldr_atomic_commit(&ref, err)) != TLDR_OK) return st;
     char path_svg[4096], title[256];
     snprintf(path_svg, sizeof path_svg, "%s/schedule.svg", dir);
     snprintf(title, sizeof title, "%s: %s, %s, objective %.6g %s", p->name, tldr_model_kind_name(p->model),

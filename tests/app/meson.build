@@ -21,3 +21,7 @@ test('paper_roll', executable('test_paper_roll', 'test_paper_roll.c', include_di
 test('climb', executable('test_climb', 'test_climb.c', include_directories : test_inc,
   dependencies : [app_dep]), protocol : 'tap', suite : 'app', timeout : 300)
 # --- end lead block ---
+# --- lead: shipped problems against their committed references ---
+test('shipped', executable('test_shipped', 'test_shipped.c', include_directories : test_inc,
+  dependencies : [app_dep]), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 600)
+# --- end lead block ---

@@ -1,0 +1,111 @@
+/* Regression on the shipped problems: each problems/<name>.yaml, solved with its own settings, must reproduce the
+ * committed reference optimum results/<name>/reference.json (objective within 1e-6 relative) and schedule
+ * results/<name>/schedule.csv (every state column within 1e-4 of that column's largest magnitude, at every
+ * collocation point). Regenerate the references with `build/tldropt solve problems/<name>.yaml` after an intended
+ * change of the optimum, and say why in the commit. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/solve.h"
+#include "tap.h"
+
+static const char *const shipped[] = {"roll", "roll-effort", "leverage", "paper-push", "rod-roll", "obstacle"};
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) { free(s); s = NULL; }
+    if (s) s[n] = '\0';
+    fclose(f);
+    return s;
+}
+
+static double json_number(const char *text, const char *key)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *p = text ? strstr(text, pat) : NULL;
+    return p ? strtod(p + strlen(pat), NULL) : NAN;
+}
+
+/* Compares the solution's states with the reference CSV (rows = collocation points in phase order). */
+static double schedule_deviation(const tldr_solve_report *rep, const char *csv, int *rows_out)
+{
+    const char *line = strchr(csv, '\n'); /* skip the header */
+    double worst = 0;
+    int rows = 0;
+    /* column magnitudes first */
+    int nx = rep->solution.phases[0].nx;
+    double *mag = calloc((size_t)nx, sizeof(double)), *ref = malloc(sizeof(double) * (size_t)nx * 4096);
+    const tldr_solution *s = &rep->solution;
+    for (int p = 0; p < s->nphases && line; p++)
+        for (int q = 0; q < s->phases[p].npoints && line && rows < 4096; q++, rows++) {
+            char *end;
+            const char *c = line + 1;
+            strtod(c, &end); /* t */
+            c = end + 1;
+            strtod(c, &end); /* phase */
+            for (int i = 0; i < nx; i++) {
+                c = end + 1;
+                ref[(size_t)rows * nx + i] = strtod(c, &end);
+                mag[i] = fmax(mag[i], fabs(ref[(size_t)rows * nx + i]));
+            }
+            line = strchr(line + 1, '\n');
+        }
+    int k = 0;
+    for (int p = 0; p < s->nphases; p++)
+        for (int q = 0; q < s->phases[p].npoints && k < rows; q++, k++)
+            for (int i = 0; i < nx && i < s->phases[p].nx; i++) {
+                double d = fabs(s->phases[p].x[(size_t)q * s->phases[p].nx + i] - ref[(size_t)k * nx + i]);
+                worst = fmax(worst, d / fmax(mag[i], 1e-12));
+            }
+    free(mag);
+    free(ref);
+    *rows_out = rows;
+    return worst;
+}
+
+int main(int argc, char **argv)
+{
+    const char *root = argc > 1 ? argv[1] : ".";
+    for (size_t k = 0; k < sizeof shipped / sizeof shipped[0]; k++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/problems/%s.yaml", root, shipped[k]);
+        tldr_problem p;
+        tldr_error err = {0};
+        tldr_solve_report rep;
+        if (tldr_problem_load(path, &p, &err) != TLDR_OK) {
+            tap_ok(0, "%s: loads (%s)", shipped[k], err.msg);
+            continue;
+        }
+        tldr_status st = tldr_app_solve(&p, NULL, &rep, &err);
+        tap_ok(st == TLDR_OK, "%s: solves with its own settings (%s; %d iterations, %.2f s)", shipped[k], err.msg,
+               rep.solver.iterations, rep.solver.solve_seconds);
+        snprintf(path, sizeof path, "%s/results/%s/reference.json", root, shipped[k]);
+        char *json = slurp(path);
+        snprintf(path, sizeof path, "%s/results/%s/schedule.csv", root, shipped[k]);
+        char *csv = slurp(path);
+        tap_ok(json && csv, "%s: committed reference.json and schedule.csv exist", shipped[k]);
+        if (st == TLDR_OK && json && csv) {
+            tap_close(rep.solution.objective, json_number(json, "objective"), 1e-6, "%s: objective matches the reference",
+                      shipped[k]);
+            int rows = 0;
+            double dev = schedule_deviation(&rep, csv, &rows);
+            int points = 0;
+            for (int ph = 0; ph < rep.solution.nphases; ph++) points += rep.solution.phases[ph].npoints;
+            tap_ok(rows == points && dev <= 1e-4, "%s: schedule matches the reference (%d rows, worst state deviation "
+                   "%.2e of its column's magnitude)", shipped[k], rows, dev);
+        }
+        free(json);
+        free(csv);
+        tldr_solve_report_free(&rep);
+    }
+    return tap_done();
+}
