@@ -88,6 +88,10 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
     fprintf(f, ",\n  \"intervals\": %d", p->transcription.intervals);
     fprintf(f, ",\n  \"nlp_variables\": %d,\n  \"nlp_constraints\": %d", rep->n_variables, rep->n_constraints);
     fprintf(f, ",\n  \"iterations\": %d", r->iterations);
+    if (rep->warnings[0]) {
+        fprintf(f, ",\n  \"warnings\": ");
+        json_string(f, rep->warnings);
+    }
     if (rep->nsteps) {
         fprintf(f, ",\n  \"homotopy\": [");
         for (int k = 0; k < rep->nsteps; k++)

@@ -32,6 +32,7 @@ typedef struct tldr_solve_report {
     int has_rods;                    /* 1 for rod-model tasks; then `rods` holds the robot's parameters */
     tldr_consistent_params rods;
     int climb;                       /* 1 when the task is a climb: rods.x_e and rods.h describe the step */
+    char warnings[1024];             /* pre-solve physics warnings ("" if none); the CLI prints them */
     tldr_ocp *ocp;
     int nrelaxed;
     tldr_relaxed_output relaxed[TLDR_MAX_RELAXED];

@@ -16,8 +16,24 @@
 #include "app/task.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "app/rod_phase.h"
+
+/* Rods can push on flat ground only while zeta_i is in (0, zeta_max), zeta_max = acos(r / (r + stroke)); K rods
+ * cover K zeta_max of the circle. With less than 2 pi there are gaps where no rod can push: the roll then relies on
+ * momentum or leverage there (model.md §3b). A warning, not an error: such rolls are often still feasible. */
+static void push_window_warning(const tldr_consistent_params *cp, tldr_solve_report *rep)
+{
+    const double zmax = acos(cp->r / (cp->r + cp->l_max)), two_pi = 6.283185307179586;
+    const int need = (int)ceil(two_pi / zmax - 1e-12);
+    if (cp->K >= need) return;
+    snprintf(rep->warnings, sizeof rep->warnings,
+             "push windows leave gaps: %d rods with a %.3g m stroke can push over %.0f%% of a revolution "
+             "(zeta_max = %.4f rad each); continuous pushing needs %d rods, so this roll relies on momentum or "
+             "leverage between windows",
+             cp->K, cp->l_max, 100.0 * cp->K * zmax / two_pi, zmax, need);
+}
 
 tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err)
 {
@@ -59,5 +75,6 @@ tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, t
     ph->x_guessf[0] = target;
     ph->x_guess0[1] = ph->x_guessf[1] = target / T0;
     tldr_rod_homotopy_steps(p, rep);
+    if (!p->task.leverage_only) push_window_warning(&cp, rep);
     return TLDR_OK;
 }

@@ -98,6 +98,7 @@ static int cmd_solve(int argc, char **argv)
     tldr_solve_options opt = {.outdir = dir, .progress = a.progress ? stderr : NULL};
     tldr_solve_report rep;
     tldr_status st = tldr_app_solve(&p, &opt, &rep, &err);
+    if (rep.warnings[0]) fprintf(stderr, "tldropt: warning: %s: %s\n", p.name, rep.warnings);
     if (st == TLDR_OK) st = tldr_app_write_results(&p, &rep, dir, &err);
     if (st != TLDR_OK) {
         rc = report(&err);

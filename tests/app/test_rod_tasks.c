@@ -169,5 +169,20 @@ int main(int argc, char **argv)
         resample_check(&rep, "leverage roll");
     }
     tldr_solve_report_free(&rep);
+
+    /* a robot with too few rods for continuous pushing gets the pre-solve warning with the numbers */
+    {
+        const char *few = "robot: {radius: 0.4, mass: 25, rods: {count: 6, stroke: 0.1, max_force: 50}}\n"
+                          "task: {type: roll, target_roll: 0.2}\ntranscription: {intervals: 10}\nhorizon: 60\n";
+        tldr_error err = {0};
+        if (tldr_problem_parse_string(few, "few", &p, &err) == TLDR_OK) {
+            tldr_app_build_task(&p, &rep, &err);
+            tap_ok(strstr(rep.warnings, "6 rods") && strstr(rep.warnings, "needs 10 rods"),
+                   "6 rods, 0.1 m stroke: push-window warning (%s)", rep.warnings);
+            tldr_solve_report_free(&rep);
+        } else {
+            tap_ok(0, "parse: %s", err.msg);
+        }
+    }
     return tap_done();
 }
