@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+
 #include "app/solve.h"
 #include "app/plots.h"
 #include "app/rod_plots.h"
@@ -56,6 +57,65 @@ static void write_schedule(FILE *f, const tldr_solve_report *rep)
             fputc('\n', f);
         }
     }
+}
+
+/* "F_3" -> "F" (rod index stripped), so margins are reported per kind of constraint. */
+static void base_name(const char *name, char *out, size_t n)
+{
+    snprintf(out, n, "%s", name);
+    char *u = strrchr(out, '_');
+    if (u && u[1]) {
+        char *q = u + 1;
+        while (*q >= '0' && *q <= '9') q++;
+        if (*q == '\0') *u = '\0';
+    }
+}
+
+/* Smallest distance to its bounds of every bounded path output, per kind, over all collocation points
+ * (negative = violated); equalities report their largest residual instead. */
+static void write_margins(FILE *f, const tldr_solve_report *rep)
+{
+    enum { MAXK = 48 };
+    char names[MAXK][48], units[MAXK][24];
+    double worst[MAXK], at[MAXK];
+    int eq[MAXK], nk = 0;
+    for (int ph = 0; ph < rep->solution.nphases; ph++) {
+        const tldr_phase *P = tldr_ocp_phase(rep->ocp, ph);
+        const tldr_model *m = P->model;
+        const tldr_phase_solution *ps = &rep->solution.phases[ph];
+        for (int j = 0; j < ps->nc; j++) {
+            if (!isfinite(P->c_lo[j]) && !isfinite(P->c_hi[j])) continue;
+            tldr_var_info vi = m->ops->var_info(m, TLDR_VAR_OUTPUT, j);
+            char b[48];
+            base_name(vi.name, b, sizeof b);
+            int k = 0;
+            while (k < nk && strcmp(names[k], b) != 0) k++;
+            if (k == nk) {
+                if (nk == MAXK) continue;
+                snprintf(names[k], sizeof names[k], "%s", b);
+                snprintf(units[k], sizeof units[k], "%s", vi.unit);
+                eq[k] = P->c_lo[j] == P->c_hi[j];
+                worst[k] = eq[k] ? 0.0 : INFINITY;
+                at[k] = 0.0;
+                nk++;
+            }
+            for (int q = 0; q < ps->npoints; q++) {
+                double c = ps->c[(size_t)q * ps->nc + j];
+                if (eq[k]) {
+                    if (fabs(c - P->c_lo[j]) > worst[k]) { worst[k] = fabs(c - P->c_lo[j]); at[k] = ps->t[q]; }
+                } else {
+                    double mg = fmin(c - P->c_lo[j], P->c_hi[j] - c);
+                    if (mg < worst[k]) { worst[k] = mg; at[k] = ps->t[q]; }
+                }
+            }
+        }
+    }
+    if (!nk) return;
+    fprintf(f, ",\n  \"constraint_margins\": [");
+    for (int k = 0; k < nk; k++)
+        fprintf(f, "%s\n    {\"constraint\": \"%s\", \"unit\": \"%s\", \"%s\": %.4g, \"at_s\": %.4f}", k ? "," : "",
+                names[k], units[k], eq[k] ? "max_residual" : "min_margin", worst[k], at[k]);
+    fprintf(f, "\n  ]");
 }
 
 static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_report *rep)
@@ -115,6 +175,7 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
             fprintf(f, "\n  ]");
         }
     }
+    write_margins(f, rep);
     fprintf(f, ",\n  \"solve_seconds\": ");
     json_number(f, r->solve_seconds);
     fprintf(f, "\n}\n");

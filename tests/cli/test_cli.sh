@@ -70,5 +70,15 @@ ok $(( rc != 0 )) "an ipopt.opt in the cwd is ignored (exit $rc)"
 a=$(grep '"objective"' "$tmp/out/summary.json"); b=$(grep '"objective"' "$tmp/out-opt/summary.json" 2>/dev/null)
 [ "$a" = "$b" ]; ok $? "same objective with and without ipopt.opt ($a / $b)"
 
+# A rod problem writes the rod report and its plots (leverage.yaml solves in about a second).
+"$exe" solve "$root/problems/leverage.yaml" -o "$tmp/lev" >/dev/null 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "solve problems/leverage.yaml exits 0 (got $rc; $(msg "$tmp/stderr"))"
+for f in roll.svg rods.svg support.svg motion.svg reference.json; do
+    [ -s "$tmp/lev/$f" ]; ok $? "rod results include $f"
+done
+grep -q '"constraint_margins"' "$tmp/lev/summary.json" && grep -q '"contacts_s"' "$tmp/lev/summary.json"
+ok $? "summary.json has constraint margins and per-rod contact intervals"
+if grep -q '"solve_seconds"' "$tmp/lev/reference.json"; then ok 1 "reference.json has no timings"; else ok 0 "reference.json has no timings"; fi
+
 echo "1..$n"
 [ "$fails" -eq 0 ]
