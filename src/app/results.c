@@ -138,7 +138,7 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
     fprintf(f, ",\n  \"objective_kind\": ");
     json_string(f, tldr_objective_kind_name(p->objective));
     fprintf(f, ",\n  \"objective_unit\": ");
-    json_string(f, p->objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s");
+    json_string(f, p->objective == TLDR_OBJ_MIN_TIME ? "s" : p->objective == TLDR_OBJ_MIN_WORK ? "J" : "N^2 s");
     fprintf(f, ",\n  \"objective\": ");
     json_number(f, rep->solution.objective);
     fprintf(f, ",\n  \"final_time\": ");
@@ -230,7 +230,7 @@ tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_repor
     snprintf(path_svg, sizeof path_svg, "%s/schedule.svg", dir);
     snprintf(title, sizeof title, "%s: %s, %s, objective %.6g %s", p->name, tldr_model_kind_name(p->model),
              tldr_objective_kind_name(p->objective), rep->solution.objective,
-             p->objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s");
+             p->objective == TLDR_OBJ_MIN_TIME ? "s" : p->objective == TLDR_OBJ_MIN_WORK ? "J" : "N^2 s");
     if (rep->has_rods) return tldr_rod_plots_write(rep, title, dir, err);
     return tldr_app_plot_schedule(rep, title, path_svg, err);
 }

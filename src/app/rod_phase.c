@@ -39,20 +39,26 @@ void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
     }
 }
 
-tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_support_mode mode, tldr_model *physics,
-                                   tldr_model *model, tldr_error *err)
+tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_support_mode mode, int work,
+                                   tldr_model *physics, tldr_model *model, tldr_error *err)
 {
     tldr_status st = tldr_consistent_implicit_create(physics, cp, mode, err);
     if (st != TLDR_OK) return st;
     const int K = cp->K;
     /* products lambda_i * vt_i (a tip may push only while it sticks or slides backward) */
-    tldr_product_def defs[TLDR_CONSISTENT_MAX_RODS];
+    tldr_product_def defs[2 * TLDR_CONSISTENT_MAX_RODS];
     for (int i = 0; i < K; i++) {
         defs[i] = (tldr_product_def){{TLDR_VAR_CONTROL, tldr_consistent_iu_lambda(K, i)},
-                                     {TLDR_VAR_OUTPUT, tldr_rod_out(physics, "vt_%d", i)}, "", "W"};
+                                     {TLDR_VAR_OUTPUT, tldr_rod_out(physics, "vt_%d", i)}, "", "W", 0.0};
         snprintf(defs[i].name, sizeof defs[i].name, "lam_vt_%d", i);
+        /* positive mechanical power of actuator i, smoothed over 1e-4 of its largest power F_max v_max: the smoothing
+         * adds at most delta/2 per rod (2.5e-4 W for 50 N, 0.1 m/s) to the integrand; sharper fails to converge */
+        defs[K + i] = (tldr_product_def){{TLDR_VAR_OUTPUT, tldr_rod_out(physics, "F_%d", i)},
+                                         {TLDR_VAR_STATE, tldr_consistent_ix_ldot(K, i)}, "", "W",
+                                         1e-4 * cp->F_max * cp->v_max};
+        snprintf(defs[K + i].name, sizeof defs[K + i].name, "pos_power_%d", i);
     }
-    return tldr_product_model_create(model, physics, defs, K, err);
+    return tldr_product_model_create(model, physics, defs, work ? 2 * K : K, err);
 }
 
 tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
@@ -118,9 +124,16 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         ph->duration_hi_s = p->horizon_s;
         ph->duration_scale_s = 10.0;
         unit = 1.0; /* s */
-    } else {
+    } else if (p->objective == TLDR_OBJ_MIN_EFFORT) {
         for (int i = 0; i < K; i++) ph->lag_quad[m->nx + m->nu + tldr_rod_out(m, "F_%d", i)] = 1.0; /* N^2 s */
         unit = cp->F_max * cp->F_max;
+    } else { /* min_work: integral of sum pos(F_i ldot_i) dt [J] */
+        for (int i = 0; i < K; i++) {
+            int pw = tldr_rod_out(m, "pos_power_%d", i);
+            if (pw < 0) return tldr_error_set(err, TLDR_ERR_INVALID, "min_work: model lacks pos_power_%d", i);
+            ph->lag_lin[m->nx + m->nu + pw] = 1.0;
+        }
+        unit = cp->F_max * cp->v_max;
     }
     /* regulariser: w * unit * integral sum (ldd_i / a_ref)^2 dt / (1 s) */
     for (int i = 0; i < K; i++)

@@ -8,9 +8,10 @@
 /* Consistent-model parameters from the problem (step geometry included for climbs). */
 void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);
 
-/* Creates the implicit physics model of `mode` into *physics and the product wrapper (lambda_i vt_i) into *model. */
-tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_support_mode mode, tldr_model *physics,
-                                   tldr_model *model, tldr_error *err);
+/* Creates the implicit physics model of `mode` into *physics and the product wrapper into *model: lambda_i vt_i
+ * ("lam_vt_i"), and with `work` also the smooth positive power pos(F_i ldot_i) ("pos_power_i" [W], for min_work). */
+tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_support_mode mode, int work,
+                                   tldr_model *physics, tldr_model *model, tldr_error *err);
 
 /* Rod bounds and contact constraints of phase `phase` (ph uses `m`): stroke, speed, acceleration and force limits,
  * gap >= 0, tip friction, relaxed complementarity (registered for the homotopy), the equation of motion, scales,

@@ -119,7 +119,7 @@ tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_
     int phase = 0;
 
     if (rolls) { /* phase R: roll to the edge and arrive at rest */
-        st = tldr_rod_models_create(&cp, TLDR_SUPPORT_ROLL, &rep->physics_b, &rep->model_b, err);
+        st = tldr_rod_models_create(&cp, TLDR_SUPPORT_ROLL, p->objective == TLDR_OBJ_MIN_WORK, &rep->physics_b, &rep->model_b, err);
         if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
         tldr_phase *ph;
         const tldr_model *m = &rep->model_b;
@@ -143,7 +143,7 @@ tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_
 
     /* phase E: pivot on the edge */
     tldr_model *phy = &rep->physics, *mdl = &rep->model;
-    st = tldr_rod_models_create(&cp, TLDR_SUPPORT_EDGE, phy, mdl, err);
+    st = tldr_rod_models_create(&cp, TLDR_SUPPORT_EDGE, p->objective == TLDR_OBJ_MIN_WORK, phy, mdl, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     tldr_phase *ph;
     if ((st = tldr_ocp_add_phase(rep->ocp, mdl, p->transcription.intervals, &ph, err)) != TLDR_OK) return st;

@@ -39,7 +39,7 @@ tldr_status tldr_task_roll_rods(const tldr_problem *p, tldr_solve_report *rep, t
 {
     tldr_consistent_params cp;
     tldr_rod_params_of(p, &cp);
-    tldr_status st = tldr_rod_models_create(&cp, TLDR_SUPPORT_ROLL, &rep->physics, &rep->model, err);
+    tldr_status st = tldr_rod_models_create(&cp, TLDR_SUPPORT_ROLL, p->objective == TLDR_OBJ_MIN_WORK, &rep->physics, &rep->model, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     rep->has_rods = 1;
     rep->rods = cp;

@@ -110,7 +110,7 @@ static int cmd_solve(int argc, char **argv)
     if (rep.solver.outcome == TLDR_SOLVED_ACCEPTABLE)
         fprintf(stderr, "tldropt: warning: %s: converged only to the acceptable tolerance\n", p.name);
     printf("%s: %s, objective %.9g %s, final time %.6f s, %d iterations, %.3f s (N = %d, %s)\n", p.name,
-           rep.solver.status_name, rep.solution.objective, p.objective == TLDR_OBJ_MIN_TIME ? "s" : "N^2 s",
+           rep.solver.status_name, rep.solution.objective, p.objective == TLDR_OBJ_MIN_TIME ? "s" : p.objective == TLDR_OBJ_MIN_WORK ? "J" : "N^2 s",
            rep.solution.final_time_s, rep.solver.iterations, rep.solver.solve_seconds, p.transcription.intervals,
            tldr_transcription_kind_name(p.transcription.method));
     printf("wrote %s/ (schedule.csv, summary.json, SVG plots)\n", dir);

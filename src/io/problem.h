@@ -21,7 +21,8 @@ typedef enum tldr_model_kind {
 
 typedef enum tldr_objective_kind {
     TLDR_OBJ_MIN_TIME = 0,  /* minimise final time (free), horizon = upper bound if given */
-    TLDR_OBJ_MIN_EFFORT = 1 /* minimise the integral of the squared actuator force(s) at fixed horizon */
+    TLDR_OBJ_MIN_EFFORT = 1, /* minimise the integral of the squared actuator force(s) at fixed horizon */
+    TLDR_OBJ_MIN_WORK = 2    /* rods: minimise the positive mechanical work of the actuators at fixed horizon */
 } tldr_objective_kind;
 
 typedef enum tldr_transcription_kind {

@@ -421,12 +421,20 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
     }
 
-    if (p->objective == TLDR_OBJ_MIN_EFFORT && !p->horizon_given) {
+    if (p->objective == TLDR_OBJ_MIN_WORK && p->model != TLDR_MODEL_CONSISTENT) {
+        const yt_node *v = NULL;
+        for (size_t i = 0; i < root->n / 2; i++)
+            if (root->items[2 * i] == seen[K_OBJECTIVE]) v = root->items[2 * i + 1];
+        return pv_fail(c, v->line, v->col, "objective min_work needs the rods of model consistent (got model %s)",
+                       tldr_model_kind_name(p->model));
+    }
+    if (p->objective != TLDR_OBJ_MIN_TIME && !p->horizon_given) {
         const yt_node *v = NULL;
         for (size_t i = 0; i < root->n / 2; i++)
             if (root->items[2 * i] == seen[K_OBJECTIVE]) v = root->items[2 * i + 1];
         return pv_fail(c, v->line, v->col,
-                       "objective min_effort needs horizon (the fixed final time in s), e.g. \"horizon: 4.0\"");
+                       "objective %s needs horizon (the fixed final time in s), e.g. \"horizon: 4.0\"",
+                       tldr_objective_kind_name(p->objective));
     }
     if (!p->robot.inertia_given) p->robot.inertia_kgm2 = tldr_default_inertia(p->robot.mass_kg, p->robot.radius_m);
     if (!seen[K_NAME]) TRY(default_name(c, p->source_path, doc_line, doc_col, p));

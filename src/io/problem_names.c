@@ -3,7 +3,7 @@
 
 static const char *const task_types[] = {"roll", "climb"};
 static const char *const models[] = {"ideal-push", "consistent", "paper", "paper-corrected"};
-static const char *const objectives[] = {"min_time", "min_effort"};
+static const char *const objectives[] = {"min_time", "min_effort", "min_work"};
 static const char *const transcriptions[] = {"trapezoid", "hermite-simpson"};
 static const char *const hessians[] = {"exact", "limited-memory"};
 /* Debian's Ipopt has only MUMPS; ma27/ma57/pardiso fail and ma97 aborts the process, so only mumps is accepted. */

@@ -145,7 +145,7 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
     }
 
     entry(out, 0, 0, "objective", tldr_objective_kind_name(p->objective), NULL);
-    int effort = p->objective == TLDR_OBJ_MIN_EFFORT;
+    int effort = p->objective != TLDR_OBJ_MIN_TIME;
     const char *horizon_note = effort ? "s, fixed final time" : "s, upper bound on the final time";
     if (!p->horizon_given && !effort && p->horizon_s == TLDR_DEFAULT_HORIZON_S)
         number_entry(out, 0, 1, "horizon", p->horizon_s, "s, default upper bound on the final time");

@@ -1,5 +1,6 @@
 #include "model/product_outputs.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -39,6 +40,21 @@ static void factor_grad(const tldr_model *in, tldr_product_factor f, const doubl
     }
 }
 
+/* The output as a function of the product s, with its first and second derivatives. */
+static double outer_fn(const tldr_product_def *p, double sv, double *d1, double *d2)
+{
+    const double dl = p->positive_delta;
+    if (dl <= 0) {
+        *d1 = 1.0;
+        *d2 = 0.0;
+        return sv;
+    }
+    const double q = sqrt(sv * sv + dl * dl);
+    *d1 = 0.5 * (1.0 + sv / q);
+    *d2 = 0.5 * dl * dl / (q * q * q);
+    return 0.5 * (sv + q);
+}
+
 static tldr_var_info var_info(const tldr_model *m, tldr_var_kind kind, int i)
 {
     const product_data *d = m->data;
@@ -55,8 +71,10 @@ static tldr_status eval(const tldr_model *m, const double *x, const double *u, d
     const tldr_model *in = d->inner;
     tldr_status st = in->ops->eval(in, x, u, y, err); /* inner outputs occupy the first nx + nc entries */
     if (st != TLDR_OK) return st;
-    for (int k = 0; k < d->n; k++)
-        y[in->nx + in->nc + k] = factor_value(in, d->defs[k].a, x, u, y) * factor_value(in, d->defs[k].b, x, u, y);
+    for (int k = 0; k < d->n; k++) {
+        double sv = factor_value(in, d->defs[k].a, x, u, y) * factor_value(in, d->defs[k].b, x, u, y), d1, d2;
+        y[in->nx + in->nc + k] = outer_fn(&d->defs[k], sv, &d1, &d2);
+    }
     return TLDR_OK;
 }
 
@@ -71,11 +89,12 @@ static tldr_status jac(const tldr_model *m, const double *x, const double *u, do
     double *ga = d->w, *gb = d->w + nz;
     for (int k = 0; k < d->n; k++) {
         const tldr_product_def *p = &d->defs[k];
-        double a = factor_value(in, p->a, x, u, d->y), b = factor_value(in, p->b, x, u, d->y);
+        double a = factor_value(in, p->a, x, u, d->y), b = factor_value(in, p->b, x, u, d->y), d1, d2;
+        outer_fn(p, a * b, &d1, &d2);
         factor_grad(in, p->a, J, ga);
         factor_grad(in, p->b, J, gb);
         double *row = J + (size_t)(ny_in + k) * nz;
-        for (int j = 0; j < nz; j++) row[j] = b * ga[j] + a * gb[j];
+        for (int j = 0; j < nz; j++) row[j] = d1 * (b * ga[j] + a * gb[j]);
     }
     return TLDR_OK;
 }
@@ -94,20 +113,28 @@ static tldr_status hess(const tldr_model *m, const double *x, const double *u, c
     memcpy(win, w, sizeof(double) * (size_t)ny_in);
     for (int k = 0; k < d->n; k++) {
         const tldr_product_def *p = &d->defs[k];
-        double wk = w[ny_in + k];
-        if (p->a.kind == TLDR_VAR_OUTPUT) win[in->nx + p->a.index] += wk * factor_value(in, p->b, x, u, d->y);
-        if (p->b.kind == TLDR_VAR_OUTPUT) win[in->nx + p->b.index] += wk * factor_value(in, p->a, x, u, d->y);
+        double a = factor_value(in, p->a, x, u, d->y), b = factor_value(in, p->b, x, u, d->y), d1, d2;
+        outer_fn(p, a * b, &d1, &d2);
+        double wk = w[ny_in + k] * d1;
+        if (p->a.kind == TLDR_VAR_OUTPUT) win[in->nx + p->a.index] += wk * b;
+        if (p->b.kind == TLDR_VAR_OUTPUT) win[in->nx + p->b.index] += wk * a;
     }
     if ((st = in->ops->hess(in, x, u, win, H, err)) != TLDR_OK) return st;
     double *ga = d->w, *gb = d->w + nz;
+    double *gs = d->w + 2 * (size_t)nz + (size_t)ny_in;
     for (int k = 0; k < d->n; k++) {
         const tldr_product_def *p = &d->defs[k];
-        double wk = w[ny_in + k];
-        if (wk == 0) continue;
+        if (w[ny_in + k] == 0) continue;
+        double a = factor_value(in, p->a, x, u, d->y), b = factor_value(in, p->b, x, u, d->y), d1, d2;
+        outer_fn(p, a * b, &d1, &d2);
+        const double w1 = w[ny_in + k] * d1, w2 = w[ny_in + k] * d2;
         factor_grad(in, p->a, d->J, ga);
         factor_grad(in, p->b, d->J, gb);
+        for (int j = 0; j < nz; j++) gs[j] = b * ga[j] + a * gb[j];
+        /* symmetric by construction: each term is written as w * (u_i v_j + v_i u_j) or w * (g_i g_j) */
         for (int i = 0; i < nz; i++)
-            for (int j = 0; j < nz; j++) H[(size_t)i * nz + j] += wk * (ga[i] * gb[j] + gb[i] * ga[j]);
+            for (int j = 0; j < nz; j++)
+                H[(size_t)i * nz + j] += w1 * (ga[i] * gb[j] + gb[i] * ga[j]) + w2 * (gs[i] * gs[j]);
     }
     return TLDR_OK;
 }
@@ -150,9 +177,11 @@ static void hess_mask(const tldr_model *m, unsigned char *mask)
     for (int k = 0; k < d->n; k++) {
         factor_pattern(in, d->defs[k].a, d->jm, pa);
         factor_pattern(in, d->defs[k].b, d->jm, pb);
+        const int pos = d->defs[k].positive_delta > 0;
         for (int i = 0; i < nz; i++)
             for (int j = 0; j < nz; j++)
-                if ((pa[i] && pb[j]) || (pb[i] && pa[j])) mask[(size_t)i * nz + j] = 1;
+                if ((pa[i] && pb[j]) || (pb[i] && pa[j]) || (pos && (pa[i] || pb[i]) && (pa[j] || pb[j])))
+                    mask[(size_t)i * nz + j] = 1;
     }
 }
 
@@ -198,7 +227,7 @@ tldr_status tldr_product_model_create(tldr_model *out, const tldr_model *inner, 
     d->defs = malloc(sizeof *d->defs * (size_t)(n + 1));
     d->y = malloc(sizeof(double) * (size_t)ny_in);
     d->J = malloc(sizeof(double) * (size_t)ny_in * (size_t)nz);
-    d->w = malloc(sizeof(double) * (size_t)(2 * nz + ny_in));
+    d->w = malloc(sizeof(double) * (size_t)(3 * nz + ny_in));
     d->jm = malloc((size_t)ny_in * (size_t)nz + 1);
     d->hm = malloc(2 * (size_t)nz + 1);
     out->data = d;

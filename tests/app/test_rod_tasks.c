@@ -170,6 +170,40 @@ int main(int argc, char **argv)
     }
     tldr_solve_report_free(&rep);
 
+    /* min_work: the objective is the smoothed positive actuator work; the exact positive work of the schedule
+     * (trapezoid rule over the points, the transcription's own quadrature) lies between it minus the smoothing
+     * bias (at most K delta/2 T) and it */
+    {
+        const char *work = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
+                           "task: {type: roll, target_roll: 0.5}\nobjective: min_work\nhorizon: 4.0\n"
+                           "regularization: 0\ntranscription: {intervals: 16}\n";
+        tldr_error err = {0};
+        int okp = tldr_problem_parse_string(work, "work", &p, &err) == TLDR_OK;
+        int oks = okp && tldr_app_solve(&p, NULL, &rep, &err) == TLDR_OK;
+        tap_ok(oks, "min_work roll solved (%s; %d iterations)", err.msg, rep.solver.iterations);
+        if (oks) {
+            const tldr_phase_solution *ps = &rep.solution.phases[0];
+            const tldr_model *m = &rep.model;
+            double W = 0;
+            for (int q = 0; q + 1 < ps->npoints; q++)
+                for (int i = 0; i < 10; i++) {
+                    char nm[16];
+                    snprintf(nm, sizeof nm, "F_%d", i);
+                    int iF = tldr_model_find(m, TLDR_VAR_OUTPUT, nm), iv = tldr_consistent_ix_ldot(10, i);
+                    double a = fmax(0, ps->c[(size_t)q * ps->nc + iF] * ps->x[(size_t)q * ps->nx + iv]);
+                    double b = fmax(0, ps->c[(size_t)(q + 1) * ps->nc + iF] * ps->x[(size_t)(q + 1) * ps->nx + iv]);
+                    W += 0.5 * (a + b) * (ps->t[q + 1] - ps->t[q]);
+                }
+            const double bias = 10 * 0.5 * 1e-4 * 50 * 0.1 * 4.0;
+            tap_diag("min_work: objective %.6f J, exact positive work %.6f J, smoothing bias bound %.4f J",
+                     rep.solution.objective, W, bias);
+            tap_ok(W <= rep.solution.objective + 1e-9 && W >= rep.solution.objective - bias - 1e-9 && W > 0,
+                   "exact positive work %.5f J within [objective - bias, objective] = [%.5f, %.5f]", W,
+                   rep.solution.objective - bias, rep.solution.objective);
+        }
+        tldr_solve_report_free(&rep);
+    }
+
     /* a robot with too few rods for continuous pushing gets the pre-solve warning with the numbers */
     {
         const char *few = "robot: {radius: 0.4, mass: 25, rods: {count: 6, stroke: 0.1, max_force: 50}}\n"

@@ -21,14 +21,15 @@ int main(void)
         char nm[32];
         snprintf(nm, sizeof nm, "vt_%d", i);
         defs[3 * i] = (tldr_product_def){{TLDR_VAR_CONTROL, tldr_consistent_iu_lambda(K, i)},
-                                         {TLDR_VAR_OUTPUT, tldr_model_find(&inner, TLDR_VAR_OUTPUT, nm)}, "", "N m/s"};
+                                         {TLDR_VAR_OUTPUT, tldr_model_find(&inner, TLDR_VAR_OUTPUT, nm)}, "", "N m/s", 0.0};
         snprintf(defs[3 * i].name, sizeof defs[3 * i].name, "lam_vt_%d", i);
         snprintf(nm, sizeof nm, "F_%d", i);
         int fi = tldr_model_find(&inner, TLDR_VAR_OUTPUT, nm);
-        defs[3 * i + 1] = (tldr_product_def){{TLDR_VAR_OUTPUT, fi}, {TLDR_VAR_OUTPUT, fi}, "", "N^2"};
+        defs[3 * i + 1] = (tldr_product_def){{TLDR_VAR_OUTPUT, fi}, {TLDR_VAR_OUTPUT, fi}, "", "N^2", 0.0};
         snprintf(defs[3 * i + 1].name, sizeof defs[3 * i + 1].name, "F2_%d", i);
         defs[3 * i + 2] = (tldr_product_def){{TLDR_VAR_STATE, tldr_consistent_ix_ldot(K, i)},
-                                             {TLDR_VAR_STATE, 1}, "", "m rad/s^2"};
+                                             {TLDR_VAR_STATE, 1}, "", "m rad/s^2", 0.5};
+        /* the third product is a smooth positive part (as the min-work objective uses) */
         snprintf(defs[3 * i + 2].name, sizeof defs[3 * i + 2].name, "ldot_thetadot_%d", i);
     }
     tap_ok(tldr_product_model_create(&m, &inner, defs, 3 * K, &err) == TLDR_OK, "wrapper (%s)", err.msg);
@@ -53,9 +54,14 @@ int main(void)
     int vt1 = tldr_model_find(&inner, TLDR_VAR_OUTPUT, "vt_1");
     tap_close(y[m.nx + inner.nc + 3], u[tldr_consistent_iu_lambda(K, 1)] * yi[inner.nx + vt1], 1e-14,
               "lam_vt_1 = lambda_1 * vt_1");
+    {
+        double sv = x[tldr_consistent_ix_ldot(K, 1)] * x[1];
+        tap_close(y[m.nx + inner.nc + 5], 0.5 * (sv + sqrt(sv * sv + 0.25)), 1e-14,
+                  "ldot_thetadot_1 = smooth positive part of ldot_1 * theta_dot (delta 0.5)");
+    }
     tap_ok(worst_j < 1e-6 && worst_h < 1e-6 && viol == 0,
            "100 random points: jac err %.2e, hess err %.2e, %d mask violations", worst_j, worst_h, viol);
-    tldr_product_def bad = {{TLDR_VAR_STATE, 99}, {TLDR_VAR_STATE, 0}, "bad", "-"};
+    tldr_product_def bad = {{TLDR_VAR_STATE, 99}, {TLDR_VAR_STATE, 0}, "bad", "-", 0.0};
     tldr_model m2;
     tap_ok(tldr_product_model_create(&m2, &inner, &bad, 1, &err) == TLDR_ERR_INVALID, "out-of-range factor refused: %s",
            err.msg);
