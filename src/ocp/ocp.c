@@ -48,6 +48,10 @@ void tldr_ocp_free(tldr_ocp *o)
         free_phase_arrays(&o->phases[p]);
         if (o->lay) free_layout(&o->lay[p]);
     }
+    for (int k = 0; k < o->njumps; k++) {
+        ocp_jump *j = &o->jumps[k];
+        free(j->jmask); free(j->hmask); free(j->hb_i); free(j->hb_j); free(j->y); free(j->J); free(j->H); free(j->w);
+    }
     free(o->phases); free(o->lay); free(o->links);
     free(o->x_lo); free(o->x_hi); free(o->g_lo); free(o->g_hi); free(o->x_scale); free(o->g_scale);
     free(o->jac_row); free(o->jac_col); free(o->hess_row); free(o->hess_col); free(o->x_cached);
@@ -147,6 +151,44 @@ tldr_status tldr_ocp_link_all(tldr_ocp *o, int to_phase, tldr_error *err)
         tldr_status st = tldr_ocp_link(o, to_phase, i, i, err);
         if (st != TLDR_OK) return st;
     }
+    return TLDR_OK;
+}
+
+tldr_status tldr_ocp_link_map(tldr_ocp *o, int to_phase, const tldr_model *map, tldr_error *err)
+{
+    if (o->built) return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: cannot add a jump map after build");
+    if (to_phase < 1 || to_phase >= o->nphases)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: jump map into phase %d: phases are 1..%d", to_phase,
+                              o->nphases - 1);
+    const int nx = o->phases[to_phase].nx;
+    if (!map || !map->ops || map->nu != 0 || map->nx != nx || o->phases[to_phase - 1].nx != nx)
+        return tldr_error_set(err, TLDR_ERR_INVALID,
+                              "ocp: jump map into phase %d must map %d states to %d with no controls", to_phase,
+                              o->phases[to_phase - 1].nx, nx);
+    if (o->njumps == (int)(sizeof o->jumps / sizeof o->jumps[0]))
+        return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: too many jump maps");
+    ocp_jump *j = &o->jumps[o->njumps];
+    memset(j, 0, sizeof *j);
+    j->to_phase = to_phase;
+    j->map = map;
+    j->nx = nx;
+    const size_t ny = (size_t)tldr_model_ny(map);
+    j->jmask = calloc(ny * (size_t)nx + 1, 1);
+    j->hmask = calloc((size_t)nx * nx + 1, 1);
+    j->hb_i = malloc(sizeof(int) * ((size_t)nx * nx + 1));
+    j->hb_j = malloc(sizeof(int) * ((size_t)nx * nx + 1));
+    j->y = malloc(sizeof(double) * ny);
+    j->J = malloc(sizeof(double) * ny * (size_t)nx);
+    j->H = malloc(sizeof(double) * (size_t)nx * nx);
+    j->w = calloc(ny, sizeof(double));
+    o->njumps++; /* counted now so tldr_ocp_free releases whatever was allocated */
+    if (!j->jmask || !j->hmask || !j->hb_i || !j->hb_j || !j->y || !j->J || !j->H || !j->w)
+        return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: out of memory (jump map)");
+    map->ops->jac_mask(map, j->jmask);
+    map->ops->hess_mask(map, j->hmask);
+    for (int a = 0; a < nx; a++)
+        for (int b = 0; b <= a; b++)
+            if (j->hmask[a * nx + b] || j->hmask[b * nx + a]) { j->hb_i[j->nhb] = a; j->hb_j[j->nhb] = b; j->nhb++; }
     return TLDR_OK;
 }
 
@@ -348,6 +390,10 @@ tldr_status tldr_ocp_build(tldr_ocp *o, tldr_error *err)
     }
     o->row_link0 = row;
     row += o->nlinks;
+    for (int k = 0; k < o->njumps; k++) {
+        o->jumps[k].row0 = row;
+        row += o->jumps[k].nx;
+    }
     o->n = var;
     o->m = row;
     const size_t n = (size_t)o->n, m = (size_t)o->m;
@@ -436,6 +482,12 @@ static void refresh_bounds(tldr_ocp *o)
         const phase_layout *L = &o->lay[o->links[k].to_phase];
         o->g_scale[r] = o->x_scale[L->var_z0 + o->links[k].to_state];
     }
+    for (int k = 0; k < o->njumps; k++)
+        for (int i = 0; i < o->jumps[k].nx; i++) {
+            int r = o->jumps[k].row0 + i;
+            o->g_lo[r] = o->g_hi[r] = 0;
+            o->g_scale[r] = o->x_scale[o->lay[o->jumps[k].to_phase].var_z0 + i];
+        }
 }
 
 tldr_status tldr_ocp_nlp(tldr_ocp *o, tldr_nlp *nlp, tldr_error *err)

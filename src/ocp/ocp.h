@@ -73,6 +73,12 @@ tldr_status tldr_ocp_link(tldr_ocp *ocp, int to_phase, int from_state, int to_st
 /* Links every state of phase to_phase-1 to the same index of phase to_phase (models must have equal nx). */
 tldr_status tldr_ocp_link_all(tldr_ocp *ocp, int to_phase, tldr_error *err);
 
+/* Jump map between phases (e.g. an impact): x_{to_phase}(start) = J(x_{to_phase-1}(end)). J is a model with nu = 0
+ * whose dynamics rows f are the mapped state (nx rows; both phases and the map have the same nx); its outputs, if
+ * any, are ignored. Use it instead of continuity links at that boundary. The map is borrowed (must outlive the
+ * ocp); its exact derivatives enter the Jacobian and Hessian like a model's. */
+tldr_status tldr_ocp_link_map(tldr_ocp *ocp, int to_phase, const tldr_model *map, tldr_error *err);
+
 /* Validates the description and computes the NLP layout and sparsity (once). */
 tldr_status tldr_ocp_build(tldr_ocp *ocp, tldr_error *err);
 

@@ -41,6 +41,16 @@ typedef struct ocp_link {
     int to_phase, from_state, to_state;
 } ocp_link;
 
+/* A jump map between phases: rows x_next(start)[i] - J_i(x_prev(end)), i < nx. */
+typedef struct ocp_jump {
+    int to_phase;
+    const tldr_model *map;
+    int nx, row0;
+    unsigned char *jmask, *hmask; /* map masks: (nx + nc) x nx, nx x nx */
+    int nhb, *hb_i, *hb_j;        /* Hessian entries (lower triangle) within the previous phase's last point */
+    double *y, *J, *H, *w;        /* scratch */
+} ocp_jump;
+
 struct tldr_ocp {
     tldr_ocp_settings settings;
     int nphases, cap_phases;
@@ -48,6 +58,8 @@ struct tldr_ocp {
     phase_layout *lay;
     int nlinks, cap_links;
     ocp_link *links;
+    int njumps;
+    ocp_jump jumps[8];
     int built;
     int n, m, row_link0;
     double *x_lo, *x_hi, *g_lo, *g_hi, *x_scale, *g_scale;

@@ -163,6 +163,14 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
         const phase_layout *A = &o->lay[lk->to_phase - 1], *B = &o->lay[lk->to_phase];
         g[o->row_link0 + k] = point_z(o, B, x, 0)[lk->to_state] - point_z(o, A, x, A->npoints - 1)[lk->from_state];
     }
+    for (int k = 0; k < o->njumps; k++) {
+        ocp_jump *j = &o->jumps[k];
+        const phase_layout *A = &o->lay[j->to_phase - 1], *B = &o->lay[j->to_phase];
+        const double *xa = point_z(o, A, x, A->npoints - 1), *xb = point_z(o, B, x, 0);
+        st = j->map->ops->eval(j->map, xa, xa, j->y, err);
+        if (st != TLDR_OK) return tldr_error_prefix(err, "jump map into phase %d: ", j->to_phase);
+        for (int i = 0; i < j->nx; i++) g[j->row0 + i] = xb[i] - j->y[i];
+    }
     for (int r = 0; r < o->m; r++)
         if (!isfinite(g[r])) return tldr_error_set(err, TLDR_ERR_NUMERIC, "ocp: constraint row %d is not finite", r);
     return TLDR_OK;
@@ -243,6 +251,22 @@ void tldr_ocp_jac_walk(tldr_ocp *o, const double *x, int *row, int *col, double 
         EMIT(o->row_link0 + k, B->var_z0 + lk->to_state, 1.0);
         EMIT(o->row_link0 + k, A->var_z0 + (A->npoints - 1) * A->nz + lk->from_state, -1.0);
     }
+    for (int k = 0; k < o->njumps; k++) {
+        ocp_jump *j = &o->jumps[k];
+        const phase_layout *A = &o->lay[j->to_phase - 1], *B = &o->lay[j->to_phase];
+        const int ca = A->var_z0 + (A->npoints - 1) * A->nz, nxj = j->nx;
+        if (values) { /* the map's Jacobian at this x (its evaluation was checked by eval_g) */
+            const double *xa = x + ca;
+            tldr_error e;
+            if (j->map->ops->jac(j->map, xa, xa, j->J, &e) != TLDR_OK)
+                for (int q = 0; q < tldr_model_ny(j->map) * nxj; q++) j->J[q] = NAN;
+        }
+        for (int i = 0; i < nxj; i++) {
+            EMIT(j->row0 + i, B->var_z0 + i, 1.0);
+            for (int c = 0; c < nxj; c++)
+                if (j->jmask[i * nxj + c]) EMIT(j->row0 + i, ca + c, values ? -j->J[i * nxj + c] : 0);
+        }
+    }
     *count = n;
 }
 
@@ -269,6 +293,13 @@ void tldr_ocp_hess_structure(const tldr_ocp *o, int *row, int *col, int *count)
             for (int e = 0; e < L->nhc; e++, n++)
                 if (row) { row[n] = c0 + L->hc_j[e]; col[n] = L->var_T; }
         }
+    }
+    for (int k = 0; k < o->njumps; k++) { /* may repeat entries of the block above: Ipopt sums duplicates */
+        const ocp_jump *j = &o->jumps[k];
+        const phase_layout *A = &o->lay[j->to_phase - 1];
+        const int ca = A->var_z0 + (A->npoints - 1) * A->nz;
+        for (int e = 0; e < j->nhb; e++, n++)
+            if (row) { row[n] = ca + j->hb_i[e]; col[n] = ca + j->hb_j[e]; }
     }
     *count = n;
 }
@@ -354,6 +385,15 @@ static tldr_status eval_h(void *ctx, const double *x, int new_x, double sigma, c
             for (int e = 0; e < L->nhb; e++) values[n++] = L->H[L->hb_i[e] * nz + L->hb_j[e]];
             for (int e = 0; e < L->nhc; e++) values[n++] = L->v[L->hc_j[e]];
         }
+    }
+    for (int k = 0; k < o->njumps; k++) {
+        ocp_jump *j = &o->jumps[k];
+        const phase_layout *A = &o->lay[j->to_phase - 1];
+        const double *xa = point_z(o, A, x, A->npoints - 1);
+        for (int i = 0; i < j->nx; i++) j->w[i] = -lambda[j->row0 + i]; /* rows are x_next - J(x_prev) */
+        st = j->map->ops->hess(j->map, xa, xa, j->w, j->H, err);
+        if (st != TLDR_OK) return tldr_error_prefix(err, "jump map into phase %d: Hessian: ", j->to_phase);
+        for (int e = 0; e < j->nhb; e++) values[n++] = j->H[j->hb_i[e] * j->nx + j->hb_j[e]];
     }
     return TLDR_OK;
 }

@@ -125,6 +125,17 @@ static void run(tldr_transcription tr)
     b->lag_quad[0] = 0.5;                    /* state p, quadratic */
     b->cf_lo[0] = -1; b->cf_hi[0] = 1;       /* final-point row */
     tldr_ocp_link_all(o, 1, &err);
+    /* a third problem: two phases joined by a nonlinear jump map instead of continuity */
+    tldr_model jm;
+    toy_jump_map(&jm, &err);
+    tldr_ocp *o3;
+    tldr_phase *j1, *j2;
+    tldr_ocp_create(&o3, &s, &err);
+    tldr_ocp_add_phase(o3, &di, 3, &j1, &err);
+    tldr_ocp_add_phase(o3, &di, 3, &j2, &err);
+    j1->duration_lo_s = j2->duration_lo_s = 0; j1->duration_hi_s = j2->duration_hi_s = 10;
+    j1->mayer_duration = 1; j2->lag_quad[2] = 1.0;
+    tldr_ocp_link_map(o3, 1, &jm, &err);
     tldr_ocp *o2;
     tldr_phase *p2;
     tldr_ocp_create(&o2, &s, &err);
@@ -132,11 +143,12 @@ static void run(tldr_transcription tr)
     c->duration_lo_s = 0; c->duration_hi_s = 5; c->mayer_duration = 1;
     c->lag_quad[3] = 0.3;
     (void)p2;
-    tap_ok(tldr_ocp_build(o, &err) == TLDR_OK && tldr_ocp_build(o2, &err) == TLDR_OK, "%s: build (%s)", name, err.msg);
+    tap_ok(tldr_ocp_build(o, &err) == TLDR_OK && tldr_ocp_build(o2, &err) == TLDR_OK && tldr_ocp_build(o3, &err) == TLDR_OK,
+           "%s: build (%s)", name, err.msg);
     tldr_nlp nlp;
-    const tldr_ocp *which[2] = {o, o2};
-    const char *what[2] = {"two linked double-integrator phases", "brachistochrone"};
-    for (int w = 0; w < 2; w++) {
+    const tldr_ocp *which[3] = {o, o2, o3};
+    const char *what[3] = {"two linked double-integrator phases", "brachistochrone", "two phases with a jump map"};
+    for (int w = 0; w < 3; w++) {
         tldr_ocp_nlp((tldr_ocp *)which[w], &nlp, &err);
         check worst = {0, 0, 0, 0};
         for (int trial = 0; trial < 20; trial++) {
@@ -153,6 +165,7 @@ static void run(tldr_transcription tr)
     }
     tldr_ocp_free(o);
     tldr_ocp_free(o2);
+    tldr_ocp_free(o3);
     tldr_model_destroy(&di);
     tldr_model_destroy(&br);
 }

@@ -132,3 +132,41 @@ tldr_status toy_brachistochrone(tldr_model *m, double g, tldr_error *err)
     *m = (tldr_model){.ops = &br_ops, .data = d, .nx = 3, .nu = 1, .nc = 0};
     return TLDR_OK;
 }
+
+/* ---- jump map: (p, v) -> (p, 0.5 v + 0.1 p^2), a nonlinear "impact" for the linkage tests ---- */
+static tldr_var_info jm_info(const tldr_model *m, tldr_var_kind k, int i)
+{
+    (void)m; (void)k;
+    static const tldr_var_info s[] = {{"p", "m"}, {"v", "m/s"}};
+    return s[i];
+}
+static tldr_status jm_eval(const tldr_model *m, const double *x, const double *u, double *y, tldr_error *e)
+{
+    (void)m; (void)u; (void)e;
+    y[0] = x[0];
+    y[1] = 0.5 * x[1] + 0.1 * x[0] * x[0];
+    return TLDR_OK;
+}
+static tldr_status jm_jac(const tldr_model *m, const double *x, const double *u, double *J, tldr_error *e)
+{
+    (void)m; (void)u; (void)e;
+    J[0] = 1; J[1] = 0; J[2] = 0.2 * x[0]; J[3] = 0.5;
+    return TLDR_OK;
+}
+static tldr_status jm_hess(const tldr_model *m, const double *x, const double *u, const double *w, double *H,
+                           tldr_error *e)
+{
+    (void)m; (void)x; (void)u; (void)e;
+    H[0] = 0.2 * w[1]; H[1] = H[2] = H[3] = 0;
+    return TLDR_OK;
+}
+static void jm_jmask(const tldr_model *m, unsigned char *k) { (void)m; k[0] = 1; k[1] = 0; k[2] = 1; k[3] = 1; }
+static void jm_hmask(const tldr_model *m, unsigned char *k) { (void)m; k[0] = 1; k[1] = k[2] = k[3] = 0; }
+static const tldr_model_ops jm_ops = {"toy-jump", jm_info, jm_eval, jm_jac, jm_hess, jm_jmask, jm_hmask, NULL};
+
+tldr_status toy_jump_map(tldr_model *m, tldr_error *err)
+{
+    (void)err;
+    *m = (tldr_model){.ops = &jm_ops, .data = NULL, .nx = 2, .nu = 0, .nc = 0};
+    return TLDR_OK;
+}

@@ -14,4 +14,7 @@ tldr_status toy_double_integrator_bad_hessian(tldr_model *m, double factor, tldr
 /* x = (x, y, v), u = (theta): x' = v sin theta, y' = v cos theta, v' = g cos theta (y downward). */
 tldr_status toy_brachistochrone(tldr_model *m, double g, tldr_error *err);
 
+/* Jump map (p, v) -> (p, 0.5 v + 0.1 p^2): nu = 0, dynamics rows = the mapped state (tldr_ocp_link_map). */
+tldr_status toy_jump_map(tldr_model *m, tldr_error *err);
+
 #endif
