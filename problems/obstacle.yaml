@@ -1,4 +1,4 @@
-# Climb a 6 cm step on the Moon: roll 0.2 m to the step, stop against the edge, pivot over it with the rods.
+# Climb a 6 cm step on the Moon: roll 0.2 m to the step, hit its edge (inelastic impact), pivot over it with the rods.
 # Which rod pushes when is decided by the optimiser (contact-implicit, homotopy on the complementarity relaxation).
 name: obstacle
 robot:
@@ -25,6 +25,7 @@ task:
   step_height: 0.06        # m
   step_distance: 0.2       # m the centre travels before the sphere touches the edge
   margin: 0.0              # m: the centre of mass ends at or beyond the edge when the sphere lands on the top
+  arrive_at_rest: false    # meeting the edge moving is an impact (angular momentum about the edge conserved)
 objective: min_time
 horizon: 60.0              # s, upper bound on each phase's duration
 transcription:

@@ -104,6 +104,7 @@ void tldr_solve_report_free(tldr_solve_report *rep)
     tldr_ocp_free(rep->ocp);
     tldr_model_destroy(&rep->model);   /* may wrap physics: free the wrapper first */
     tldr_model_destroy(&rep->physics);
+    tldr_model_destroy(&rep->jump);
     tldr_model_destroy(&rep->model_b);
     tldr_model_destroy(&rep->physics_b);
     memset(rep, 0, sizeof *rep);

@@ -29,6 +29,7 @@ typedef struct tldr_solve_report {
     tldr_model model;        /* the model the phase uses (may wrap `physics`) */
     tldr_model physics;      /* the wrapped physics model when `model` is a wrapper, else unused */
     tldr_model model_b, physics_b;   /* a second phase's models (climb: pivot on the edge after rolling to it) */
+    tldr_model jump;                 /* the jump map between the phases (climb: impact on the edge), if any */
     int has_rods;                    /* 1 for rod-model tasks; then `rods` holds the robot's parameters */
     tldr_consistent_params rods;
     int climb;                       /* 1 when the task is a climb: rods.x_e and rods.h describe the step */

@@ -3,8 +3,9 @@
  *
  * Phases and what joins them:
  *   R (optional): from rest at theta = 0, rods retracted, to theta_e (the roll angle at which the sphere touches the
- *      edge), arriving AT REST: an arrival with speed would be an inelastic impact (model.md §4.4), which the
- *      transcription does not model yet, so it is excluded rather than ignored. States are continuous into E.
+ *      edge). Meeting the edge with speed is an inelastic no-slip impact: angular momentum about the edge is
+ *      conserved (model.md §4.4, src/model/consistent_impact.h), a jump map from R's last state to E's first;
+ *      with task.arrive_at_rest the sphere must arrive at rest and the states are continuous instead.
  *   E: pivot angle phi = phi0 - (theta - theta_e) from phi0 down to >= 0 (phi = 0: the sphere touches the top);
  *      the sphere must stay off the lower ground (sphere_clear >= 0), the edge must push (R_n >= 0) within its
  *      friction cone (|R_t| <= mu_E R_n); rods push on the LOWER ground behind the step only (gap_i is measured to
@@ -25,6 +26,7 @@
 
 #include "app/rod_phase.h"
 #include "app/task.h"
+#include "model/consistent_impact.h"
 
 #define PI 3.14159265358979323846
 
@@ -128,7 +130,8 @@ tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_
         ph->x0_lo[0] = ph->x0_hi[0] = 0.0;
         rods_start_retracted_at_rest(ph, K);
         ph->xf_lo[0] = ph->xf_hi[0] = theta_e;
-        ph->xf_lo[1] = ph->xf_hi[1] = 0.0;
+        ph->xf_lo[1] = 0.0; /* rolling forward (or at rest) into the edge */
+        if (p->task.arrive_at_rest) ph->xf_hi[1] = 0.0;
         ph->x_scale[0] = fmax(theta_e, 1.0);
         int ns = tldr_rod_out(m, "N_s", 0), cm = tldr_rod_out(m, "sphere_cone_m", 0);
         int cpi = tldr_rod_out(m, "sphere_cone_p", 0);
@@ -151,8 +154,11 @@ tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_
     ph->x_lo[0] = theta_e;        /* phi <= phi0: otherwise the sphere is back on the lower ground */
     ph->x_hi[0] = theta_e + phi0; /* phi >= 0: at phi = 0 the sphere lands on the top */
     ph->x_scale[0] = fmax(theta_e + phi0, 1.0);
-    if (rolls) {
+    if (rolls && p->task.arrive_at_rest) {
         if ((st = tldr_ocp_link_all(rep->ocp, phase, err)) != TLDR_OK) return st;
+    } else if (rolls) {
+        if ((st = tldr_consistent_impact_map_create(&rep->jump, &cp, err)) != TLDR_OK) return st;
+        if ((st = tldr_ocp_link_map(rep->ocp, phase, &rep->jump, err)) != TLDR_OK) return st;
     } else {
         ph->x0_lo[0] = ph->x0_hi[0] = theta_e;
         rods_start_retracted_at_rest(ph, K);

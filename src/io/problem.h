@@ -82,6 +82,9 @@ typedef struct tldr_problem {
         double step_height_m;    /* climb: task.step_height h, required, 0 < h < radius */
         double step_distance_m;  /* climb: task.step_distance >= 0, centre travel before the sphere meets the edge
                                     (0 = already touching it), default 0 */
+        int arrive_at_rest;      /* climb: task.arrive_at_rest, default false: the sphere may meet the edge moving
+                                    (an inelastic impact, angular momentum about the edge conserved); true: it
+                                    must arrive at rest */
         double margin_m;         /* climb: task.margin >= 0, how far the centre of mass must end beyond the edge [m]
                                     when the sphere lands on the top, default 0 */
     } task;

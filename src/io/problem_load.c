@@ -173,7 +173,8 @@ static tldr_status load_world(const pv_ctx *c, const yt_node *key, const yt_node
 static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
     static const char *const keys[] = {"type",          "distance",    "target_roll",   "end_at_rest",
-                                       "leverage_only", "step_height", "step_distance", "margin"};
+                                       "leverage_only", "step_height", "step_distance", "margin",
+                                       "arrive_at_rest"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "task", keys, COUNT(keys)));
@@ -199,13 +200,15 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
         case 4: TRY(pv_bool(c, kn, v, path, &p->task.leverage_only)); break;
         case 5: TRY(pv_positive(c, kn, v, path, "m", &p->task.step_height_m)); break;
         case 6: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.step_distance_m)); break;
-        default: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.margin_m)); break;
+        case 7: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.margin_m)); break;
+        default: TRY(pv_bool(c, kn, v, path, &p->task.arrive_at_rest)); break;
         }
     }
     if (!seen[0]) return missing(c, key, "task.type", "accepted: roll, climb");
     static const char *const roll_only[] = {NULL, "task.distance", "task.target_roll", "task.end_at_rest",
                                             "task.leverage_only"};
-    static const char *const climb_only[] = {"task.step_height", "task.step_distance", "task.margin"};
+    static const char *const climb_only[] = {"task.step_height", "task.step_distance", "task.margin",
+                                             "task.arrive_at_rest"};
     if (p->task.type == TLDR_TASK_CLIMB) {
         for (int k = 1; k <= 4; k++)
             if (seen[k])
@@ -213,7 +216,7 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
         if (!seen[5]) return missing(c, key, "task.step_height", "step height h in m, 0 < h < radius");
         return TLDR_OK;
     }
-    for (int k = 5; k <= 7; k++)
+    for (int k = 5; k <= 8; k++)
         if (seen[k]) return pv_fail(c, seen[k]->line, seen[k]->col, "%s is for task climb, not roll", climb_only[k - 5]);
     if (!seen[1] && !seen[2]) return missing(c, key, "task.distance or task.target_roll", "m or rad");
     if (seen[1] && seen[2])

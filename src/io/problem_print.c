@@ -127,6 +127,8 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         number_entry(out, 2, 0, "step_height", p->task.step_height_m, "m");
         number_entry(out, 2, 0, "step_distance", p->task.step_distance_m, "m of centre travel before the edge");
         number_entry(out, 2, 0, "margin", p->task.margin_m, "m, final centre of mass beyond the edge");
+        entry(out, 2, 0, "arrive_at_rest", p->task.arrive_at_rest ? "true" : "false",
+              "false: meeting the edge moving is an inelastic impact");
     } else {
         if (p->task.target_roll_given)
             number_entry(out, 2, 0, "target_roll", p->task.target_roll_rad, "rad");

@@ -6,6 +6,7 @@
 
 #include "app/solve.h"
 #include "model/consistent.h"
+#include "model/consistent_impact.h"
 #include "tap.h"
 
 static const char *yaml =
@@ -65,6 +66,21 @@ int main(void)
         tap_ok(cone_min >= -1e-6 * Mg, "edge reaction inside its friction cone (min margin %.4g N)", cone_min);
         tap_ok(clear_min >= -1e-8, "sphere stays off the lower ground while pivoting (min clearance %.3g m)", clear_min);
         tap_diag("climb from the edge: final time %.6f s, objective %.9f", rep.solution.final_time_s, rep.solution.objective);
+    }
+    tldr_solve_report_free(&rep);
+
+    /* rolling 0.2 m to the step first: the sphere may meet the edge moving, through the impact jump map */
+    st = run(0.1, 50.0, 0.2, &rep, &err);
+    tap_ok(st == TLDR_OK && rep.solution.nphases == 2, "roll to the step, impact, pivot: solved (%s; %d iterations, %.2f s)",
+           err.msg, rep.solver.iterations, rep.solver.solve_seconds);
+    if (st == TLDR_OK && rep.solution.nphases == 2) {
+        const tldr_phase_solution *pa = &rep.solution.phases[0], *pb = &rep.solution.phases[1];
+        const double *xm = pa->x + (size_t)(pa->npoints - 1) * pa->nx, *xp = pb->x;
+        const double want = tldr_consistent_impact_theta_dot(&rep.rods, xm);
+        tap_diag("impact: theta_dot %.6f -> %.6f rad/s (map %.6f); final time %.6f s", xm[1], xp[1], want,
+                 rep.solution.final_time_s);
+        tap_ok(fabs(xp[1] - want) < 1e-8 && fabs(xp[0] - xm[0]) < 1e-12, "the pivot starts from the impact map's state");
+        tap_ok(xm[1] >= -1e-9, "the sphere meets the edge moving forward or at rest (theta_dot- = %.4f)", xm[1]);
     }
     tldr_solve_report_free(&rep);
 

@@ -50,6 +50,7 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (!same_double(a->task.step_height_m, b->task.step_height_m)) return "task.step_height";
     if (!same_double(a->task.step_distance_m, b->task.step_distance_m)) return "task.step_distance";
     if (!same_double(a->task.margin_m, b->task.margin_m)) return "task.margin";
+    if (a->task.arrive_at_rest != b->task.arrive_at_rest) return "task.arrive_at_rest";
     if (!same_double(a->task.target_roll_rad, b->task.target_roll_rad)) return "task.target_roll";
     if (a->task.target_roll_given != b->task.target_roll_given) return "task.target_roll_given";
     if (a->task.end_at_rest != b->task.end_at_rest) return "task.end_at_rest";

@@ -30,4 +30,8 @@ test('consistent_implicit',
   executable('test_consistent_implicit', 'test_consistent_implicit.c',
     dependencies : [model_dep, m_dep], include_directories : test_inc),
   protocol : 'tap', suite : 'model-implicit', timeout : 60)
+test('consistent_impact',
+  executable('test_consistent_impact', 'test_consistent_impact.c',
+    dependencies : [model_dep, m_dep], include_directories : test_inc),
+  protocol : 'tap', suite : 'model-impact', timeout : 60)
 # --- end consistent block ---
