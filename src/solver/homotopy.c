@@ -23,7 +23,10 @@ tldr_status tldr_solver_homotopy(const double *params, int nsteps, tldr_homotopy
     for (int k = 0; k < nsteps; k++) {
         if (k > 0) {
             st = update(ctx, params[k], &nlp, err);
-            if (st != TLDR_OK) break;
+            if (st != TLDR_OK) {
+                tldr_error_prefix(err, "homotopy step %d (parameter %g): ", k + 1, params[k]);
+                break;
+            }
             if (nlp.n != n || nlp.m != m) {
                 st = tldr_error_set(err, TLDR_ERR_INVALID, "homotopy: step %d changed the NLP size", k);
                 break;

@@ -257,7 +257,12 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
 
     int has_scaling = nlp->x_scale || nlp->g_scale || (nlp->obj_scale != 0 && nlp->obj_scale != 1);
     if (has_scaling) {
-        double *gs = m ? malloc(sizeof(double) * (size_t)m) : NULL;
+        double *gs = malloc(sizeof(double) * (size_t)(m + 1));
+        if (!gs) {
+            FreeIpoptProblem(p);
+            free(buf);
+            return tldr_error_set(err, TLDR_ERR_NOMEM, "solver: out of memory for %d constraint scales", m);
+        }
         for (int i = 0; i < n; i++) xs[i] = nlp->x_scale ? 1.0 / nlp->x_scale[i] : 1.0;
         for (int i = 0; i < m; i++) gs[i] = nlp->g_scale ? 1.0 / nlp->g_scale[i] : 1.0;
         SetIpoptProblemScaling(p, nlp->obj_scale != 0 ? nlp->obj_scale : 1.0, xs, gs);
