@@ -70,6 +70,14 @@ ok $(( rc != 0 )) "an ipopt.opt in the cwd is ignored (exit $rc)"
 a=$(grep '"objective"' "$tmp/out/summary.json"); b=$(grep '"objective"' "$tmp/out-opt/summary.json" 2>/dev/null)
 [ "$a" = "$b" ]; ok $? "same objective with and without ipopt.opt ($a / $b)"
 
+# The limited-memory Hessian stays selectable and reaches the same optimum; --progress prints iteration lines.
+sed 's/^transcription:/solver:\n  hessian: limited-memory\ntranscription:/' "$root/problems/roll.yaml" >"$tmp/lbfgs.yaml"
+"$exe" solve "$tmp/lbfgs.yaml" -o "$tmp/out-lbfgs" --progress >/dev/null 2>"$tmp/progress"; rc=$?
+ok $(( rc != 0 )) "solver.hessian: limited-memory solves roll.yaml (exit $rc)"
+c=$(grep '"objective"' "$tmp/out-lbfgs/summary.json" 2>/dev/null | tr -dc '0-9.')
+awk -v c="$c" 'BEGIN { exit !(c > 3.7419 && c < 3.7422) }'; ok $? "limited-memory optimum matches the exact-Hessian one (3.74203 s; got $c)"
+grep -q "^iter .*objective .*inf_pr .*inf_du" "$tmp/progress"; ok $? "--progress prints one line per iteration on stderr"
+
 # A rod problem writes the rod report and its plots (leverage.yaml solves in about a second).
 "$exe" solve "$root/problems/leverage.yaml" -o "$tmp/lev" >/dev/null 2>"$tmp/stderr"; rc=$?
 ok $(( rc != 0 )) "solve problems/leverage.yaml exits 0 (got $rc; $(msg "$tmp/stderr"))"
