@@ -68,6 +68,7 @@ typedef struct tldr_problem {
             double sphere; /* world.friction.sphere mu_s >= 0 (sphere-ground), default 0.5 */
             double tip;    /* world.friction.tip mu_t >= 0 (rod tip-ground), default 0.5 */
             double edge;   /* world.friction.edge mu_E >= 0 (sphere-step edge), default 0.9 */
+            tldr_src_loc sphere_loc, tip_loc; /* where sphere / tip were given (0,0 for defaults) */
         } friction;
     } world;
 

@@ -151,6 +151,8 @@ static tldr_status load_friction(const pv_ctx *c, const yt_node *key, const yt_n
         TRY(pv_key(c, map, i, "world.friction", keys, COUNT(keys), seen, &k, path));
         double *dst = k == 0 ? &p->world.friction.sphere : k == 1 ? &p->world.friction.tip : &p->world.friction.edge;
         TRY(pv_nonnegative(c, map->items[2 * i], map->items[2 * i + 1], path, NULL, dst));
+        if (k == 0) p->world.friction.sphere_loc = loc_of(map->items[2 * i + 1]);
+        if (k == 1) p->world.friction.tip_loc = loc_of(map->items[2 * i + 1]);
     }
     return TLDR_OK;
 }
@@ -405,6 +407,17 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
             return pv_fail(c, seen[K_LIMITS]->line, seen[K_LIMITS]->col,
                            "limits.max_force is for model ideal-push; with rods use robot.rods.max_force");
         if (!p->robot.rods.mass_radius_given) p->robot.rods.mass_radius_m = p->robot.radius_m;
+        /* the paper's mu_rs and mu_sPole are grip fractions: outside [0, 1] they have no meaning there */
+        if (p->model == TLDR_MODEL_PAPER || p->model == TLDR_MODEL_PAPER_CORRECTED) {
+            const struct { double v; tldr_src_loc at; const char *key, *sym; } g[2] = {
+                {p->world.friction.sphere, p->world.friction.sphere_loc, "world.friction.sphere", "mu_rs"},
+                {p->world.friction.tip, p->world.friction.tip_loc, "world.friction.tip", "mu_sPole"}};
+            for (int k = 0; k < 2; k++)
+                if (!(g[k].v <= 1.0))
+                    return pv_fail(c, g[k].at.line, g[k].at.col,
+                                   "%s = %g is outside [0, 1]: model %s reads it as the paper's grip fraction %s",
+                                   g[k].key, g[k].v, tldr_model_kind_name(p->model), g[k].sym);
+        }
         if (p->task.type == TLDR_TASK_CLIMB && p->model != TLDR_MODEL_CONSISTENT)
             return pv_fail(c, model_key->line, model_key->col, "task climb needs model consistent (got %s)",
                            tldr_model_kind_name(p->model));

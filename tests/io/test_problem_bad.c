@@ -68,6 +68,8 @@ static const bad_case cases[] = {
     {"leverage_ideal.yaml", 5, 1, "task.leverage_only needs rods (model consistent)"},
     {"climb_with_target.yaml", 9, 3, "task.target_roll is for task roll, not climb"},
     {"climb_too_high.yaml", 6, 1, "task.step_height (0.5 m) must be below robot.radius (0.4 m) to pivot on the edge"},
+    {"paper_grip.yaml", 8, 13, "world.friction.sphere = 1.5 is outside [0, 1]: model paper-corrected reads it as the "
+                               "paper's grip fraction mu_rs"},
     {"linear_solver.yaml", 11, 18, "unknown solver.linear_solver \"ma97\"; accepted: mumps"},
     {"objective_typo.yaml", 10, 12, "unknown objective \"min-time\" (did you mean \"min_time\"?); accepted: min_time, "
                                     "min_effort"},

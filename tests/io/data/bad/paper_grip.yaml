@@ -1,0 +1,12 @@
+name: t
+robot:
+  radius: 0.4
+  mass: 25
+  rods: {stroke: 0.1, max_force: 50}
+world:
+  friction:
+    sphere: 1.5
+task:
+  type: roll
+  target_roll: 0.5
+model: paper-corrected
