@@ -3,6 +3,7 @@
 #include "model/consistent.h"
 #include "model/fdcheck.h"
 #include "tap.h"
+#include "fd_tally.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -53,28 +54,16 @@ static void check_config(tldr_support_mode mode, int K)
     double *x = calloc((size_t)m.nx, sizeof *x), *u = calloc((size_t)m.nu, sizeof *u);
     double *w = calloc((size_t)ny, sizeof *w);
     unsigned long long seed = 12345u + 77u * (unsigned)K + 1000u * (unsigned)mode;
-    double jmax = 0, hmax = 0;
-    unsigned char *hseen = calloc((size_t)nz * nz, 1), *jseen = calloc((size_t)ny * nz, 1);
-    double *Hb = malloc(sizeof(double) * (size_t)nz * nz), *Jb = malloc(sizeof(double) * (size_t)ny * nz);
-    int viol = 0, fails = 0;
     const int N = 100;
+    fd_tally t;
+    fd_tally_init(&t, &m);
     for (int n = 0; n < N; n++) {
         random_point(&m, K, &seed, x, u, w);
-        tldr_fdcheck_result res;
-        if (tldr_fdcheck(&m, x, u, w, 1e-5, &res, &err) != TLDR_OK) {
-            fails++;
-            tap_diag("fdcheck failed: %s", err.msg);
-            continue;
-        }
-        if (res.jac_max_err > jmax) jmax = res.jac_max_err;
-        if (res.hess_max_err > hmax) hmax = res.hess_max_err;
-        viol += res.mask_violations;
-        /* which mask entries are ever numerically nonzero (tightness of the masks) */
-        if (m.ops->hess(&m, x, u, w, Hb, &err) == TLDR_OK && m.ops->jac(&m, x, u, Jb, &err) == TLDR_OK) {
-            for (int k = 0; k < nz * nz; k++) hseen[k] |= Hb[k] != 0.0;
-            for (int k = 0; k < ny * nz; k++) jseen[k] |= Jb[k] != 0.0;
-        }
+        fd_tally_point(&t, &m, x, u, w, 1e-5);
     }
+    const double jmax = t.jmax, hmax = t.hmax;
+    const int viol = t.viol, fails = t.fails;
+    const unsigned char *jseen = t.jseen, *hseen = t.hseen; /* tightness of the masks */
     tap_ok(fails == 0, "mode %s K=%d: %d random points evaluated", mn[mode], K, N);
     tap_ok(jmax <= 1e-6, "mode %s K=%d: Jacobian max error %.3g <= 1e-6", mn[mode], K, jmax);
     tap_ok(hmax <= 1e-6, "mode %s K=%d: Hessian max error %.3g <= 1e-6", mn[mode], K, hmax);
@@ -99,10 +88,7 @@ static void check_config(tldr_support_mode mode, int K)
            jloose, hloose);
     free(jm);
     free(hm);
-    free(hseen);
-    free(jseen);
-    free(Hb);
-    free(Jb);
+    fd_tally_free(&t);
     free(x);
     free(u);
     free(w);

@@ -7,6 +7,7 @@
 #include "model/consistent_implicit.h"
 #include "model/fdcheck.h"
 #include "tap.h"
+#include "fd_tally.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -83,32 +84,21 @@ static void check_fd(tldr_support_mode mode, int K)
     const int nz = tldr_model_nz(&m), ny = tldr_model_ny(&m), slip = mode == TLDR_SUPPORT_SLIP;
     double *x = calloc((size_t)m.nx, sizeof *x), *u = calloc((size_t)m.nu, sizeof *u);
     double *w = calloc((size_t)ny, sizeof *w);
-    double *Hb = malloc(sizeof(double) * (size_t)nz * nz), *Jb = malloc(sizeof(double) * (size_t)ny * nz);
-    unsigned char *hseen = calloc((size_t)nz * nz, 1), *jseen = calloc((size_t)ny * nz, 1);
     unsigned char *jm = malloc((size_t)ny * nz), *hm = malloc((size_t)nz * nz);
     unsigned long long seed = 4242u + 31u * (unsigned)K + 1000u * (unsigned)mode;
-    double jmax = 0, hmax = 0;
-    int viol = 0, fails = 0;
     const int N = 100;
+    fd_tally t;
+    fd_tally_init(&t, &m);
     for (int n = 0; n < N; n++) {
         random_explicit(K, slip, &seed, x, u);
         u[tldr_consistent_implicit_iu_theta_ddot(K, mode)] = urand(&seed, -20.0, 20.0);
         if (slip) u[tldr_consistent_implicit_iu_x_ddot(K)] = urand(&seed, -5.0, 5.0);
         for (int r = 0; r < ny; r++) w[r] = urand(&seed, -1.0, 1.0);
-        tldr_fdcheck_result res;
-        if (tldr_fdcheck(&m, x, u, w, 1e-5, &res, &err) != TLDR_OK) {
-            fails++;
-            tap_diag("fdcheck failed: %s", err.msg);
-            continue;
-        }
-        if (res.jac_max_err > jmax) jmax = res.jac_max_err;
-        if (res.hess_max_err > hmax) hmax = res.hess_max_err;
-        viol += res.mask_violations;
-        if (m.ops->hess(&m, x, u, w, Hb, &err) == TLDR_OK && m.ops->jac(&m, x, u, Jb, &err) == TLDR_OK) {
-            for (int k = 0; k < nz * nz; k++) hseen[k] |= Hb[k] != 0.0;
-            for (int k = 0; k < ny * nz; k++) jseen[k] |= Jb[k] != 0.0;
-        }
+        fd_tally_point(&t, &m, x, u, w, 1e-5);
     }
+    const double jmax = t.jmax, hmax = t.hmax;
+    const int viol = t.viol, fails = t.fails;
+    const unsigned char *jseen = t.jseen, *hseen = t.hseen;
     tap_ok(fails == 0, "implicit %s K=%d: %d random points evaluated", MN[mode], K, N);
     tap_ok(jmax <= 1e-6, "implicit %s K=%d: Jacobian max error %.3g <= 1e-6", MN[mode], K, jmax);
     tap_ok(hmax <= 1e-6, "implicit %s K=%d: Hessian max error %.3g <= 1e-6", MN[mode], K, hmax);
@@ -148,10 +138,7 @@ static void check_fd(tldr_support_mode mode, int K)
     }
     free(jm);
     free(hm);
-    free(hseen);
-    free(jseen);
-    free(Hb);
-    free(Jb);
+    fd_tally_free(&t);
     free(x);
     free(u);
     free(w);

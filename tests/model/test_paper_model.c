@@ -12,6 +12,7 @@
 #include "model/geometry.h"
 #include "model/paper.h"
 #include "tap.h"
+#include "fd_tally.h"
 
 #define PI 3.14159265358979323846
 
@@ -65,30 +66,17 @@ static void check_fd(tldr_paper_variant v, int K)
     const int nz = tldr_model_nz(&m), ny = tldr_model_ny(&m);
     double *x = calloc((size_t)m.nx, sizeof *x), *u = calloc((size_t)m.nu, sizeof *u);
     double *w = calloc((size_t)ny, sizeof *w);
-    double *Hb = malloc(sizeof(double) * (size_t)nz * nz), *Jb = malloc(sizeof(double) * (size_t)ny * nz);
-    unsigned char *hseen = calloc((size_t)nz * nz, 1), *jseen = calloc((size_t)ny * nz, 1);
     unsigned long long seed = 4242u + 31u * (unsigned)K + 977u * (unsigned)v;
-    double jmax = 0, hmax = 0;
-    int viol = 0, fails = 0;
     const int N = 100;
+    fd_tally t;
+    fd_tally_init(&t, &m);
     for (int n = 0; n < N; n++) {
         random_point(&m, K, &seed, x, u, w);
-        tldr_fdcheck_result res;
-        if (tldr_fdcheck(&m, x, u, w, 1e-5, &res, &err) != TLDR_OK) {
-            fails++;
-            tap_diag("fdcheck failed: %s", err.msg);
-            continue;
-        }
-        if (res.jac_max_err > jmax) jmax = res.jac_max_err;
-        if (res.hess_max_err > hmax) hmax = res.hess_max_err;
-        viol += res.mask_violations;
-        if (m.ops->hess(&m, x, u, w, Hb, &err) == TLDR_OK && m.ops->jac(&m, x, u, Jb, &err) == TLDR_OK) {
-            for (int k = 0; k < nz * nz; k++) hseen[k] |= Hb[k] != 0.0;
-            for (int k = 0; k < ny * nz; k++) jseen[k] |= Jb[k] != 0.0;
-        } else {
-            fails++;
-        }
+        fd_tally_point(&t, &m, x, u, w, 1e-5);
     }
+    const double jmax = t.jmax, hmax = t.hmax;
+    const int viol = t.viol, fails = t.fails;
+    const unsigned char *jseen = t.jseen, *hseen = t.hseen;
     tap_ok(fails == 0, "%s K=%d: %d random points evaluated", vname(v), K, N);
     tap_ok(jmax <= 1e-6, "%s K=%d: Jacobian max error %.3g <= 1e-6", vname(v), K, jmax);
     tap_ok(hmax <= 1e-6, "%s K=%d: Hessian max error %.3g <= 1e-6", vname(v), K, hmax);
@@ -119,10 +107,7 @@ static void check_fd(tldr_paper_variant v, int K)
            hloose);
     free(jm);
     free(hm);
-    free(hseen);
-    free(jseen);
-    free(Hb);
-    free(Jb);
+    fd_tally_free(&t);
     free(x);
     free(u);
     free(w);
