@@ -23,3 +23,4 @@ objective: min_time
 horizon: 60.0
 transcription:
   intervals: 40
+  refine_passes: 3         # split intervals until every constraint holds within 1e-4 of its scale between points

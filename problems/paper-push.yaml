@@ -12,8 +12,8 @@ robot:
     phase: 0.0             # rad, rod 0 points straight down at the start (our choice)
     moving_mass: 0.1       # kg per rod (paper: m_lever = 0.1 kg)
     stroke: 0.1            # m (paper: l_max = 0.1 m)
-    max_speed: 0.1         # m/s (our choice, as in problems/rod-roll.yaml; the paper plots several speeds)
-    max_force: 50.0        # N (our choice, as in problems/rod-roll.yaml; below the lift-off bound m g cos(zeta_max))
+    max_speed: 0.1         # m/s (our choice, as in problems/roll.yaml; the paper plots several speeds)
+    max_force: 50.0        # N (our choice, as in problems/roll.yaml; below the lift-off bound m g cos(zeta_max))
 world:
   gravity: 9.81            # m/s^2 (Earth, as in the paper's test case)
   friction:
@@ -29,3 +29,4 @@ horizon: 30.0              # s, upper bound on the final time
 transcription:
   method: trapezoid
   intervals: 20
+  refine_passes: 3         # split intervals until every constraint holds within 1e-4 of its scale between points

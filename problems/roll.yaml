@@ -1,17 +1,28 @@
+# Roll the paper's robot one radian forward on flat ground with its ten rods, in minimum time.
+# Which rod pushes when is decided by the optimiser (contact-implicit, homotopy on the complementarity relaxation).
 name: roll
 robot:
-  radius: 0.4              # m
-  mass: 25.0               # kg
-  inertia: 1.6             # kg m^2 about the centre (default: 2/5 m r^2)
+  radius: 0.4              # m (paper: r_m = 0.4 m)
+  mass: 25.0               # kg (paper)
+  inertia: 1.6             # kg m^2 = 2/5 m r^2 (paper's solid ball)
+  rods:
+    count: 10              # ceil(2 pi / zeta_max) = 10 rods give continuous pushing for a 0.1 m stroke
+    phase: 0.0             # rad, rod 0 points straight down at the start
+    moving_mass: 0.1       # kg per rod (paper's m_lever)
+    stroke: 0.1            # m (paper's l_max)
+    max_speed: 0.1         # m/s (our choice: a small linear actuator)
+    max_force: 50.0        # N (our choice; below the Earth lift-off bound M g cos(zeta_max) = 196 N)
 world:
-  gravity: 9.81            # m/s^2
+  gravity: 9.81            # m/s^2 (Earth: the lab test)
+  friction:
+    sphere: 0.5
+    tip: 0.5
 task:
   type: roll
-  distance: 1.0            # m, rest to rest
-model: ideal-push
-limits:
-  max_force: 10.0          # N
-objective: min_time        # or min_effort, which needs horizon
-horizon: 4.0               # s (fixed final time for min_effort)
+  target_roll: 1.0         # rad (0.4 m of travel)
+  end_at_rest: true
+objective: min_time
+horizon: 30.0              # s, upper bound on the final time
 transcription:
-  intervals: 100
+  method: trapezoid
+  intervals: 40

@@ -118,6 +118,31 @@ static void write_margins(FILE *f, const tldr_solve_report *rep)
     fprintf(f, "\n  ]");
 }
 
+static int total_intervals(const tldr_solution *sol)
+{
+    int n = 0;
+    for (int k = 0; k < sol->nphases; k++) n += sol->phases[k].intervals;
+    return n;
+}
+
+/* Feasibility between the collocation points and the mesh refinement that led there. */
+static void write_between(FILE *f, const tldr_problem *p, const tldr_solve_report *rep)
+{
+    const tldr_refine_record *rr = &rep->refine;
+    fprintf(f, ",\n  \"between_points\": {\"samples_per_interval\": 10, \"tolerance\": %.3g, \"worst\": %.4g",
+            p->transcription.refine_tol, rr->final.worst);
+    if (rr->final.worst > 0) {
+        fprintf(f, ", \"where\": ");
+        json_string(f, rr->final.what);
+        fprintf(f, ", \"at_s\": %.4f", rr->final.t_s);
+    }
+    fprintf(f, ", \"meshes\": [");
+    for (int k = 0; k <= rr->npasses; k++)
+        fprintf(f, "%s{\"intervals\": %d, \"worst\": %.4g, \"objective\": %.10g, \"iterations\": %d}", k ? ", " : "",
+                rr->intervals[k], rr->worst[k], rr->objective[k], rr->iterations[k]);
+    fprintf(f, "]}");
+}
+
 static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_report *rep)
 {
     const tldr_solver_result *r = &rep->solver;
@@ -145,7 +170,31 @@ static void write_summary(FILE *f, const tldr_problem *p, const tldr_solve_repor
     json_number(f, rep->solution.final_time_s);
     fprintf(f, ",\n  \"transcription\": ");
     json_string(f, tldr_transcription_kind_name(p->transcription.method));
-    fprintf(f, ",\n  \"intervals\": %d", p->transcription.intervals);
+    fprintf(f, ",\n  \"intervals\": %d", total_intervals(&rep->solution));
+    write_between(f, p, rep);
+    if (rep->has_sched) {
+        const tldr_scheduled_report *sr = &rep->sched;
+        fprintf(f, ",\n  \"scheduled\": {\"schedule\": [");
+        for (int k = 0; k < sr->nentries; k++)
+            if (sr->entry[k] == TLDR_SCHEDULE_NONE) fprintf(f, "%s\"none\"", k ? ", " : "");
+            else fprintf(f, "%s%d", k ? ", " : "", sr->entry[k]);
+        fprintf(f, "], \"derived\": %s, \"solved\": %s, \"objective\": %.10g, \"iterations\": %d, "
+                   "\"phase_durations_s\": [",
+                sr->derived ? "true" : "false", sr->solved ? "true" : "false", sr->objective, sr->iterations);
+        for (int k = 0; k < sr->nentries; k++) fprintf(f, "%s%.6g", k ? ", " : "", sr->phase_duration_s[k]);
+        fprintf(f, "], \"warm_started\": %s", sr->warm_started ? "true" : "false");
+        if (sr->note[0]) {
+            fprintf(f, ", \"note\": ");
+            json_string(f, sr->note);
+        }
+        fprintf(f, "}");
+    }
+    if (rep->climb) {
+        fprintf(f, ",\n  \"step_intrusion\": {\"depth_m\": %.4g, \"rod\": %d", rep->step_intrusion_m,
+                rep->step_intrusion_rod);
+        if (rep->step_intrusion_rod >= 0) fprintf(f, ", \"at_s\": %.4f", rep->step_intrusion_t_s);
+        fprintf(f, "}");
+    }
     fprintf(f, ",\n  \"nlp_variables\": %d,\n  \"nlp_constraints\": %d", rep->n_variables, rep->n_constraints);
     fprintf(f, ",\n  \"iterations\": %d", r->iterations);
     if (rep->warnings[0]) {
@@ -199,7 +248,7 @@ static void write_reference(FILE *f, const tldr_problem *p, const tldr_solve_rep
     fprintf(f, ",\n  \"final_time\": %.12g", rep->solution.final_time_s);
     fprintf(f, ",\n  \"transcription\": ");
     json_string(f, tldr_transcription_kind_name(p->transcription.method));
-    fprintf(f, ",\n  \"intervals\": %d,\n  \"phases\": %d\n}\n", p->transcription.intervals, rep->solution.nphases);
+    fprintf(f, ",\n  \"intervals\": %d,\n  \"phases\": %d\n}\n", total_intervals(&rep->solution), rep->solution.nphases);
 }
 
 tldr_status tldr_app_write_results(const tldr_problem *p, const tldr_solve_report *rep, const char *dir,

@@ -3,9 +3,11 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "model/consistent_implicit.h"
 #include "model/product_outputs.h"
+#include "model/step_clearance.h"
 
 int tldr_rod_out(const tldr_model *m, const char *fmt, int i)
 {
@@ -59,6 +61,24 @@ tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_suppor
         snprintf(defs[K + i].name, sizeof defs[K + i].name, "pos_power_%d", i);
     }
     return tldr_product_model_create(model, physics, defs, work ? 2 * K : K, err);
+}
+
+tldr_status tldr_rod_step_guard(const tldr_consistent_params *cp, tldr_support_mode mode, tldr_model *storage,
+                                tldr_model *model, tldr_error *err)
+{
+    *storage = *model; /* nothing points at the product wrapper itself yet: it may move */
+    memset(model, 0, sizeof *model);
+    return tldr_step_clearance_create(model, storage, cp, mode, 1e-3, err);
+}
+
+void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
+{
+    for (int i = 0; i < cp->K; i++) {
+        int c = tldr_rod_out(m, "step_clear_%d", i);
+        if (c < 0) continue;
+        ph->c_lo[c] = 0.0;
+        ph->c_scale[c] = cp->r;
+    }
 }
 
 tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
@@ -138,6 +158,9 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
     /* regulariser: w * unit * integral sum (ldd_i / a_ref)^2 dt / (1 s) */
     for (int i = 0; i < K; i++)
         ph->lag_quad[m->nx + tldr_consistent_iu_ldd(K, i)] = p->regularization * unit / (a_ref * a_ref);
+    /* and its rate: w_j * unit * integral sum (d(ldd_i / a_ref)/ds)^2 ds in normalised time s (ocp.h rate_quad) */
+    for (int i = 0; i < K; i++)
+        ph->rate_quad[tldr_consistent_iu_ldd(K, i)] = p->jerk_regularization * unit / (a_ref * a_ref);
     return TLDR_OK;
 }
 

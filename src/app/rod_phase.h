@@ -13,6 +13,13 @@ void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);
 tldr_status tldr_rod_models_create(const tldr_consistent_params *cp, tldr_support_mode mode, int work,
                                    tldr_model *physics, tldr_model *model, tldr_error *err);
 
+/* Climbs: moves *model into *storage and makes *model the step-clearance wrapper of it (src/model/step_clearance.h),
+ * so no rod tip may enter the step; then bounds every step_clear_i >= 0 in phase ph (call after the phase exists).
+ * delta: the corner rounding, 1 mm. */
+tldr_status tldr_rod_step_guard(const tldr_consistent_params *cp, tldr_support_mode mode, tldr_model *storage,
+                                tldr_model *model, tldr_error *err);
+void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
+
 /* Rod bounds and contact constraints of phase `phase` (ph uses `m`): stroke, speed, acceleration and force limits,
  * gap >= 0, tip friction, relaxed complementarity (registered for the homotopy), the equation of motion, scales,
  * the objective (min_time Mayer weight or min_effort integrand) and the rod-acceleration regulariser. Support-

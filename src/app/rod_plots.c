@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app/rod_geometry.h"
 #include "model/consistent.h"
 #include "plot/svg.h"
 
@@ -203,10 +204,8 @@ static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, co
         st = tldr_solution_eval(s, t, &ph, x, u, err);
         if (st != TLDR_OK) break;
         const double theta = x[0];
-        const int on_edge = tldr_model_find(phase_model(rep, ph), TLDR_VAR_OUTPUT, "R_n") >= 0;
-        const double phi = tldr_consistent_edge_phi0(cp) - (theta - tldr_consistent_edge_theta(cp));
-        const double cx_m = on_edge ? cp->x_e - cp->r * sin(phi) : cp->x0 + cp->r * theta;
-        const double cy_m = on_edge ? cp->h + cp->r * cos(phi) : cp->r;
+        double cx_m, cy_m;
+        tldr_rod_centre(rep, ph, x, &cx_m, &cy_m);
         const double ox = fw * f + fw / 2, gy = 40 + fh - 20; /* frame centre x, ground y [px] */
         const double cy = gy - cy_m * scale;
         if (rep->climb) { /* the step, to scale, clipped to the frame */
@@ -219,10 +218,10 @@ static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, co
         if ((st = tldr_svg_line(cv, fw * f + 8, gy, fw * (f + 1) - 8, gy, &ground, err)) != TLDR_OK) break;
         if ((st = tldr_svg_circle(cv, ox, cy, cp->r * scale, &shell, err)) != TLDR_OK) break;
         for (int i = 0; i < K && st == TLDR_OK; i++) {
-            double zeta = theta + cp->phase + 2 * PI * i / K, l = x[tldr_consistent_ix_l(K, i)];
-            double ux = -sin(zeta), uy = -cos(zeta); /* world frame, y up */
-            double x1 = ox + cp->r * 0.55 * ux * scale, y1 = cy - cp->r * 0.55 * uy * scale;
-            double x2 = ox + (cp->r + l) * ux * scale, y2 = cy - (cp->r + l) * uy * scale;
+            double zeta = theta + cp->phase + 2 * PI * i / K, tx, ty;
+            tldr_rod_tip(rep, ph, x, i, &tx, &ty); /* world frame, y up */
+            double x1 = ox - cp->r * 0.55 * sin(zeta) * scale, y1 = cy + cp->r * 0.55 * cos(zeta) * scale;
+            double x2 = ox + (tx - cx_m) * scale, y2 = cy - (ty - cy_m) * scale;
             int pushing = u[ilam0 + i] > 1e-3 * cp->M * cp->g;
             st = tldr_svg_line(cv, x1, y1, x2, y2, pushing ? &push : &rod, err);
         }
@@ -231,7 +230,7 @@ static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, co
         const tldr_svg_paint dot = {"#1f77b4", 1, "#1f77b4", NULL, 0};
         if (st == TLDR_OK) st = tldr_svg_circle(cv, mx, my, 3, &dot, err);
         char label[96];
-        snprintf(label, sizeof label, "t = %.2f s, x = %.3f m", t, cx_m);
+        snprintf(label, sizeof label, "t = %.2f s, x = %.3f m", t, fabs(cx_m) < 5e-4 ? 0.0 : cx_m); /* no "-0.000" */
         if (st == TLDR_OK) st = tldr_svg_text(cv, ox, 60, label, 12, TLDR_SVG_ANCHOR_MIDDLE, 0, NULL, err);
     }
     if (st == TLDR_OK)

@@ -122,11 +122,13 @@ tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_
 
     if (rolls) { /* phase R: roll to the edge and arrive at rest */
         st = tldr_rod_models_create(&cp, TLDR_SUPPORT_ROLL, p->objective == TLDR_OBJ_MIN_WORK, &rep->physics_b, &rep->model_b, err);
+        if (st == TLDR_OK) st = tldr_rod_step_guard(&cp, TLDR_SUPPORT_ROLL, &rep->guarded_b, &rep->model_b, err);
         if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
         tldr_phase *ph;
         const tldr_model *m = &rep->model_b;
         if ((st = tldr_ocp_add_phase(rep->ocp, m, p->transcription.intervals, &ph, err)) != TLDR_OK) return st;
         if ((st = tldr_rod_phase_constraints(p, &cp, TLDR_SUPPORT_ROLL, rep, phase, ph, m, err)) != TLDR_OK) return st;
+        tldr_rod_step_guard_bounds(&cp, ph, m);
         ph->x0_lo[0] = ph->x0_hi[0] = 0.0;
         rods_start_retracted_at_rest(ph, K);
         ph->xf_lo[0] = ph->xf_hi[0] = theta_e;
@@ -147,10 +149,12 @@ tldr_status tldr_task_climb(const tldr_problem *p, tldr_solve_report *rep, tldr_
     /* phase E: pivot on the edge */
     tldr_model *phy = &rep->physics, *mdl = &rep->model;
     st = tldr_rod_models_create(&cp, TLDR_SUPPORT_EDGE, p->objective == TLDR_OBJ_MIN_WORK, phy, mdl, err);
+    if (st == TLDR_OK) st = tldr_rod_step_guard(&cp, TLDR_SUPPORT_EDGE, &rep->guarded, mdl, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     tldr_phase *ph;
     if ((st = tldr_ocp_add_phase(rep->ocp, mdl, p->transcription.intervals, &ph, err)) != TLDR_OK) return st;
     if ((st = tldr_rod_phase_constraints(p, &cp, TLDR_SUPPORT_EDGE, rep, phase, ph, mdl, err)) != TLDR_OK) return st;
+    tldr_rod_step_guard_bounds(&cp, ph, mdl);
     ph->x_lo[0] = theta_e;        /* phi <= phi0: otherwise the sphere is back on the lower ground */
     ph->x_hi[0] = theta_e + phi0; /* phi >= 0: at phi = 0 the sphere lands on the top */
     ph->x_scale[0] = fmax(theta_e + phi0, 1.0);

@@ -165,8 +165,10 @@ tldr_status tldr_task_roll_paper(const tldr_problem *p, tldr_solve_report *rep, 
     }
     /* regulariser: w * unit * integral sum (ldd_i / a_ref)^2 dt / (1 s) */
     const double a_ref = p->robot.rods.max_speed_mps * p->robot.rods.max_speed_mps / p->robot.rods.stroke_m;
-    for (int i = 0; i < K; i++)
+    for (int i = 0; i < K; i++) {
         ph->lag_quad[m->nx + tldr_paper_model_iu_ldd(K, i)] = p->regularization * unit / (a_ref * a_ref);
+        ph->rate_quad[tldr_paper_model_iu_ldd(K, i)] = p->jerk_regularization * unit / (a_ref * a_ref); /* its rate */
+    }
 
     /* initial guess: a steady roll (theta linear, x following it as if rolling) */
     const double T0 = isfinite(ph->duration_guess_s) ? ph->duration_guess_s : p->horizon_s;

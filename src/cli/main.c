@@ -113,6 +113,15 @@ static int cmd_solve(int argc, char **argv)
            rep.solver.status_name, rep.solution.objective, p.objective == TLDR_OBJ_MIN_TIME ? "s" : p.objective == TLDR_OBJ_MIN_WORK ? "J" : "N^2 s",
            rep.solution.final_time_s, rep.solver.iterations, rep.solver.solve_seconds, p.transcription.intervals,
            tldr_transcription_kind_name(p.transcription.method));
+    const tldr_refine_record *rr = &rep.refine;
+    if (rr->npasses)
+        printf("mesh refined %d times: %d -> %d intervals, objective %.9g -> %.9g\n", rr->npasses, rr->intervals[0],
+               rr->intervals[rr->npasses], rr->objective[0], rr->objective[rr->npasses]);
+    printf("between the points (10 samples per interval): worst violation %.2g of scale%s%s%s\n", rr->final.worst,
+           rr->final.worst > 0 ? ", " : "", rr->final.worst > 0 ? rr->final.what : "",
+           p.transcription.refine_tol > 0 && rr->final.worst > p.transcription.refine_tol &&
+                   p.transcription.refine_passes == 0
+               ? " (transcription.refine_passes > 0 refines the mesh until it is below refine_tol)" : "");
     printf("wrote %s/ (schedule.csv, summary.json, SVG plots)\n", dir);
     tldr_solve_report_free(&rep);
     return 0;

@@ -32,6 +32,21 @@ typedef enum tldr_transcription_kind {
 
 typedef enum tldr_hessian_kind { TLDR_HESS_EXACT = 0, TLDR_HESS_LIMITED_MEMORY = 1 } tldr_hessian_kind;
 
+/* contact.sequencing: who decides which rod pushes when (rod rolls, model consistent). */
+typedef enum tldr_sequencing_kind {
+    TLDR_SEQ_IMPLICIT = 0, /* contact-implicit: one phase, complementarity homotopy, the optimiser picks the order */
+    TLDR_SEQ_SCHEDULED = 1 /* one phase per schedule entry, durations optimised, no complementarity */
+} tldr_sequencing_kind;
+
+/* contact.warm_start: the start point of the contact-implicit solve. */
+typedef enum tldr_warm_start_kind {
+    TLDR_WARM_NONE = 0,     /* the straight-line guess */
+    TLDR_WARM_SCHEDULED = 1 /* the solution of the scheduled problem (same schedule rules) */
+} tldr_warm_start_kind;
+
+#define TLDR_MAX_SCHEDULE 32     /* entries in contact.schedule */
+#define TLDR_SCHEDULE_NONE (-1)  /* a schedule entry in which no rod touches the ground (coast) */
+
 /* 1-based position of a key's value in the source file (0,0 when the value is a default). */
 typedef struct tldr_src_loc {
     int line, col;
@@ -103,16 +118,32 @@ typedef struct tldr_problem {
     int horizon_given;
     double regularization;         /* regularization >= 0: weight of the rod-acceleration term added to the objective,
                                       w * (objective unit) * integral of sum (ldd_i / a_ref)^2 dt / t_ref, see
-                                      docs/problem-format.md; default 1e-3 */
+                                      docs/problem-format.md; default 1e-4 */
+    double jerk_regularization;    /* jerk_regularization >= 0: weight of the rod-acceleration-rate term,
+                                      w * (objective unit) * integral of sum (d(ldd_i / a_ref)/ds)^2 ds over each
+                                      phase's normalised time s (ocp.h rate_quad); it removes the trapezoid's
+                                      odd-even acceleration chatter (at a cost: docs/problem-format.md); default 0 */
 
     struct {
-        double eps_start; /* contact.eps_start: first relaxation of lambda_i gap_i <= eps M g r, default 1e-1 */
+        double eps_start; /* contact.eps_start: first relaxation of lambda_i gap_i <= eps M g r, default 1e-2 */
         double eps_final; /* contact.eps_final: last relaxation (decades from start to final), default 1e-6 */
+        tldr_sequencing_kind sequencing; /* contact.sequencing, default implicit */
+        tldr_warm_start_kind warm_start; /* contact.warm_start, default none (implicit sequencing only) */
+        int schedule_given;              /* 1 if contact.schedule is a list; 0 for `auto` or absent (derived) */
+        int schedule_len;                /* entries in schedule, 1..TLDR_MAX_SCHEDULE when given */
+        int schedule[TLDR_MAX_SCHEDULE]; /* pushing rod per phase, 0..count-1, or TLDR_SCHEDULE_NONE (coast) */
+        tldr_src_loc sequencing_loc, warm_start_loc, schedule_loc; /* values' positions (0,0 for defaults) */
+        tldr_src_loc schedule_item_loc[TLDR_MAX_SCHEDULE];
     } contact;
 
     struct {
         tldr_transcription_kind method; /* transcription.method: trapezoid (default) | hermite-simpson */
         int intervals;                  /* transcription.intervals, default 100, 1..100000 */
+        /* transcription.refine_tol: after the solve, resample every interval at 10 sub-steps through the
+         * interpolant; while some bound or path constraint is violated there by more than this fraction of its
+         * scale, split those intervals and re-solve from the interpolated solution. 0 = off. Default 1e-4. */
+        double refine_tol;
+        int refine_passes;              /* transcription.refine_passes: at most this many re-solves, default 0 (check only), 0..20 */
     } transcription;
 
     struct {
@@ -144,5 +175,7 @@ const char *tldr_task_type_name(tldr_task_type t);
 const char *tldr_model_kind_name(tldr_model_kind k);
 const char *tldr_objective_kind_name(tldr_objective_kind k);
 const char *tldr_transcription_kind_name(tldr_transcription_kind k);
+const char *tldr_sequencing_kind_name(tldr_sequencing_kind k);
+const char *tldr_warm_start_kind_name(tldr_warm_start_kind k);
 
 #endif

@@ -13,6 +13,7 @@
 
 #include "io/problem_names.h"
 #include "io/problem_values.h"
+#include "io/scalar.h"
 #include "io/yaml_tree.h"
 
 #define TRY(expr)                                                                                                     \
@@ -26,6 +27,7 @@
 
 #define DEFAULT_GRAVITY_MPS2 9.81
 #define MAX_INTERVALS 100000
+#define TLDR_CONSISTENT_MAX_RODS_IO 32 /* robot.rods.count's upper bound (the model's TLDR_CONSISTENT_MAX_RODS) */
 
 void tldr_problem_defaults(tldr_problem *p)
 {
@@ -51,8 +53,11 @@ void tldr_problem_defaults(tldr_problem *p)
     p->task.target_roll_rad = NAN;
     p->task.end_at_rest = 1;
     p->regularization = 1e-4;
+    p->jerk_regularization = 0.0;
     p->contact.eps_start = 1e-2;
     p->contact.eps_final = 1e-6;
+    p->contact.sequencing = TLDR_SEQ_IMPLICIT;
+    p->contact.warm_start = TLDR_WARM_NONE;
     p->task.type = TLDR_TASK_ROLL;
     p->task.distance_m = NAN;
     p->model = TLDR_MODEL_IDEAL_PUSH;
@@ -61,6 +66,8 @@ void tldr_problem_defaults(tldr_problem *p)
     p->horizon_s = TLDR_DEFAULT_HORIZON_S;
     p->transcription.method = TLDR_TRANS_TRAPEZOID;
     p->transcription.intervals = 100;
+    p->transcription.refine_tol = 1e-4;
+    p->transcription.refine_passes = 0;
     p->solver.tol = 1e-9;
     p->solver.max_iter = 3000;
     p->solver.print_level = 0;
@@ -246,7 +253,7 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
 
 static tldr_status load_transcription(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"method", "intervals"};
+    static const char *const keys[] = {"method", "intervals", "refine_tol", "refine_passes"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "transcription", keys, COUNT(keys)));
@@ -258,8 +265,15 @@ static tldr_status load_transcription(const pv_ctx *c, const yt_node *key, const
             int method;
             TRY(pv_enum(c, kn, v, path, &tldr_transcription_kind_names, NULL, &method));
             p->transcription.method = (tldr_transcription_kind)method;
-        } else {
+        } else if (k == 1) {
             TRY(pv_int(c, kn, v, path, 1, MAX_INTERVALS, &p->transcription.intervals));
+        } else if (k == 2) {
+            TRY(pv_number(c, kn, v, path, "", &p->transcription.refine_tol));
+            if (!(p->transcription.refine_tol >= 0 && p->transcription.refine_tol < 1))
+                return pv_fail(c, v->line, v->col, "%s must be in [0, 1) (a fraction of each constraint's scale; 0 = off), got %g",
+                               path, p->transcription.refine_tol);
+        } else {
+            TRY(pv_int(c, kn, v, path, 0, 20, &p->transcription.refine_passes));
         }
     }
     return TLDR_OK;
@@ -297,17 +311,71 @@ static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_nod
     return TLDR_OK;
 }
 
+/* contact.schedule: `auto` (derived from the geometry when the task is built) or a list of rod indices and `none`.
+ * Indices are checked against robot.rods.count after the walk (robot may come later in the file). */
+static tldr_status load_schedule(const pv_ctx *c, const yt_node *key, const yt_node *v, tldr_problem *p)
+{
+    p->contact.schedule_loc = loc_of(key);
+    if (v->kind == YT_SCALAR && v->len == 4 && memcmp(v->text, "auto", 4) == 0) {
+        p->contact.schedule_given = 0;
+        return TLDR_OK;
+    }
+    if (yt_is_null(v))
+        return pv_fail(c, key->line, key->col, "contact.schedule has no value; expected auto or a list of rod "
+                                               "indices and none, e.g. [0, 9]");
+    if (v->kind != YT_SEQUENCE)
+        return pv_fail(c, v->line, v->col, "contact.schedule must be auto or a list of rod indices and none, "
+                                           "e.g. [0, 9] (got %s)", v->kind == YT_MAPPING ? "a mapping" : v->text);
+    if (v->n == 0) return pv_fail(c, v->line, v->col, "contact.schedule is an empty list; give at least one entry");
+    if (v->n > TLDR_MAX_SCHEDULE)
+        return pv_fail(c, v->items[TLDR_MAX_SCHEDULE]->line, v->items[TLDR_MAX_SCHEDULE]->col,
+                       "contact.schedule has %zu entries; at most %d", v->n, TLDR_MAX_SCHEDULE);
+    for (size_t i = 0; i < v->n; i++) {
+        const yt_node *it = v->items[i];
+        char path[PV_PATH_LEN];
+        snprintf(path, sizeof path, "contact.schedule[%zu]", i);
+        int rod = TLDR_SCHEDULE_NONE;
+        if (!(it->kind == YT_SCALAR && it->plain && it->len == 4 && memcmp(it->text, "none", 4) == 0)) {
+            long probe;
+            if (it->kind != YT_SCALAR || !it->plain || scalar_integer(it->text, it->len, &probe) == SCALAR_NOT_NUMBER)
+                return pv_fail(c, it->line, it->col, "%s must be a rod index or none (got %s)", path,
+                               it->kind == YT_SCALAR ? it->text : "a container");
+            TRY(pv_int(c, it, it, path, 0, TLDR_CONSISTENT_MAX_RODS_IO - 1, &rod));
+        }
+        if (i > 0 && rod == p->contact.schedule[i - 1])
+            return pv_fail(c, it->line, it->col, "%s repeats the entry before it; merge the two phases into one", path);
+        p->contact.schedule[i] = rod;
+        p->contact.schedule_item_loc[i] = loc_of(it);
+    }
+    p->contact.schedule_given = 1;
+    p->contact.schedule_len = (int)v->n;
+    return TLDR_OK;
+}
+
 static tldr_status load_contact(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"eps_start", "eps_final"};
+    static const char *const keys[] = {"eps_start", "eps_final", "sequencing", "schedule", "warm_start"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "contact", keys, COUNT(keys)));
     for (size_t i = 0; i < map->n / 2; i++) {
         size_t k;
         TRY(pv_key(c, map, i, "contact", keys, COUNT(keys), seen, &k, path));
-        TRY(pv_positive(c, map->items[2 * i], map->items[2 * i + 1], path, NULL,
-                        k == 0 ? &p->contact.eps_start : &p->contact.eps_final));
+        const yt_node *kn = map->items[2 * i], *v = map->items[2 * i + 1];
+        int e;
+        if (k <= 1) {
+            TRY(pv_positive(c, kn, v, path, NULL, k == 0 ? &p->contact.eps_start : &p->contact.eps_final));
+        } else if (k == 2) {
+            TRY(pv_enum(c, kn, v, path, &tldr_sequencing_kind_names, NULL, &e));
+            p->contact.sequencing = (tldr_sequencing_kind)e;
+            p->contact.sequencing_loc = loc_of(v);
+        } else if (k == 3) {
+            TRY(load_schedule(c, kn, v, p));
+        } else {
+            TRY(pv_enum(c, kn, v, path, &tldr_warm_start_kind_names, NULL, &e));
+            p->contact.warm_start = (tldr_warm_start_kind)e;
+            p->contact.warm_start_loc = loc_of(v);
+        }
     }
     if (p->contact.eps_final > p->contact.eps_start) {
         const yt_node *at = seen[1] ? seen[1] : key;
@@ -320,14 +388,47 @@ static tldr_status load_contact(const pv_ctx *c, const yt_node *key, const yt_no
     return TLDR_OK;
 }
 
+/* The scheduled contact mode's keys against the rest of the file (they need the whole problem). */
+static tldr_status check_scheduled_keys(const pv_ctx *c, const tldr_problem *p)
+{
+    const int sched = p->contact.sequencing == TLDR_SEQ_SCHEDULED, warm = p->contact.warm_start == TLDR_WARM_SCHEDULED;
+    const tldr_src_loc at = sched ? p->contact.sequencing_loc : warm ? p->contact.warm_start_loc
+                                                                     : p->contact.schedule_loc;
+    if (!sched && !warm) {
+        if (p->contact.schedule_given)
+            return pv_fail(c, at.line, at.col, "contact.schedule is used only with contact.sequencing scheduled or "
+                                               "contact.warm_start scheduled (the contact-implicit solve picks its "
+                                               "own order)");
+        return TLDR_OK;
+    }
+    const char *what = sched ? "contact.sequencing scheduled" : "contact.warm_start scheduled";
+    if (sched && warm)
+        return pv_fail(c, p->contact.warm_start_loc.line, p->contact.warm_start_loc.col,
+                       "contact.warm_start scheduled is for contact.sequencing implicit (a scheduled solve needs no "
+                       "warm start)");
+    if (p->model != TLDR_MODEL_CONSISTENT)
+        return pv_fail(c, at.line, at.col, "%s needs the rods of model consistent (got model %s)", what,
+                       tldr_model_kind_name(p->model));
+    if (p->task.type != TLDR_TASK_ROLL)
+        return pv_fail(c, at.line, at.col, "%s is for task roll (a climb's contacts are sequenced implicitly)", what);
+    if (p->task.leverage_only)
+        return pv_fail(c, at.line, at.col, "%s needs pushing rods; task.leverage_only lets no rod push", what);
+    for (int i = 0; p->contact.schedule_given && i < p->contact.schedule_len; i++)
+        if (p->contact.schedule[i] >= p->robot.rods.count)
+            return pv_fail(c, p->contact.schedule_item_loc[i].line, p->contact.schedule_item_loc[i].col,
+                           "contact.schedule[%d] = %d is not a rod: robot.rods.count is %d (indices 0..%d)", i,
+                           p->contact.schedule[i], p->robot.rods.count, p->robot.rods.count - 1);
+    return TLDR_OK;
+}
+
 enum top_key {
     K_NAME, K_ROBOT, K_WORLD, K_TASK, K_MODEL, K_LIMITS, K_OBJECTIVE, K_HORIZON, K_TRANSCRIPTION, K_SOLVER,
-    K_REGULARIZATION, K_CONTACT
+    K_REGULARIZATION, K_CONTACT, K_JERK_REGULARIZATION
 };
 
 static const char *const top_keys[] = {"name",   "robot",     "world",   "task",          "model",  "limits",
                                        "objective", "horizon", "transcription", "solver", "regularization",
-                                       "contact"};
+                                       "contact", "jerk_regularization"};
 
 static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, const yt_node *v, const char *path,
                                  tldr_problem *p)
@@ -355,6 +456,7 @@ static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, c
     case K_SOLVER: return load_solver(c, kn, v, p);
     case K_REGULARIZATION: return pv_nonnegative(c, kn, v, path, NULL, &p->regularization);
     case K_CONTACT: return load_contact(c, kn, v, p);
+    case K_JERK_REGULARIZATION: return pv_nonnegative(c, kn, v, path, NULL, &p->jerk_regularization);
     }
     return TLDR_OK;
 }
@@ -452,6 +554,7 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
                        "objective %s needs horizon (the fixed final time in s), e.g. \"horizon: 4.0\"",
                        tldr_objective_kind_name(p->objective));
     }
+    TRY(check_scheduled_keys(c, p));
     if (!p->robot.inertia_given) p->robot.inertia_kgm2 = tldr_default_inertia(p->robot.mass_kg, p->robot.radius_m);
     if (!seen[K_NAME]) TRY(default_name(c, p->source_path, doc_line, doc_col, p));
     return TLDR_OK;

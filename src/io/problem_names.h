@@ -18,6 +18,8 @@ extern const name_table tldr_objective_kind_names;
 extern const name_table tldr_transcription_kind_names;
 extern const name_table tldr_hessian_kind_names;
 extern const name_table tldr_linear_solver_names;
+extern const name_table tldr_sequencing_kind_names;
+extern const name_table tldr_warm_start_kind_names;
 
 /* Models the format knows about but this version cannot solve yet: accepted by no key, named in messages. */
 

@@ -12,7 +12,7 @@
 #include "io/problem.h"
 #include "io/problem_names.h"
 
-#define COMMENT_COLUMN 28 /* comments start here (1-based), as in problems/roll.yaml */
+#define COMMENT_COLUMN 28 /* comments start here (1-based), as in problems/roll-ideal.yaml */
 
 /* Shortest round-trip digits, in fixed notation for magnitudes 1e-5..1e17 ("1500", "0.4") and %g's exponent form
  * outside ("1e-09"). */
@@ -80,6 +80,24 @@ static void print_name(FILE *out, const char *name)
             fputc(*s, out);
     }
     fputs("\"\n", out);
+}
+
+/* contact.schedule as a flow list ([0, none, 9]), or `auto` when derived from the geometry. */
+static void print_schedule(FILE *out, const tldr_problem *p)
+{
+    char buf[TLDR_MAX_SCHEDULE * 8 + 8] = "auto";
+    if (p->contact.schedule_given) {
+        size_t o = (size_t)snprintf(buf, sizeof buf, "[");
+        for (int i = 0; i < p->contact.schedule_len && o < sizeof buf; i++) {
+            const int rod = p->contact.schedule[i];
+            if (rod == TLDR_SCHEDULE_NONE)
+                o += (size_t)snprintf(buf + o, sizeof buf - o, "%snone", i ? ", " : "");
+            else
+                o += (size_t)snprintf(buf + o, sizeof buf - o, "%s%d", i ? ", " : "", rod);
+        }
+        if (o < sizeof buf) snprintf(buf + o, sizeof buf - o, "]");
+    }
+    entry(out, 2, 0, "schedule", buf, "pushing rod per phase (none: coast); auto: from the geometry");
 }
 
 void tldr_problem_print(FILE *out, const tldr_problem *p)
@@ -156,14 +174,22 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
 
     if (p->robot.rods.given) {
         number_entry(out, 0, 0, "regularization", p->regularization, "weight of the rod-acceleration term");
+        number_entry(out, 0, 0, "jerk_regularization", p->jerk_regularization, "weight of its rate term");
         fputs("contact:\n", out);
         number_entry(out, 2, 0, "eps_start", p->contact.eps_start, "first complementarity relaxation");
         number_entry(out, 2, 0, "eps_final", p->contact.eps_final, "last one (decade steps)");
+        entry(out, 2, 0, "sequencing", tldr_sequencing_kind_name(p->contact.sequencing),
+              "implicit: the optimiser orders the pushes; scheduled: fixed order");
+        print_schedule(out, p);
+        entry(out, 2, 0, "warm_start", tldr_warm_start_kind_name(p->contact.warm_start),
+              "implicit: start from the scheduled solution?");
     }
 
     fputs("transcription:\n", out);
     entry(out, 2, 0, "method", tldr_transcription_kind_name(p->transcription.method), NULL);
     int_entry(out, 2, "intervals", p->transcription.intervals, NULL);
+    number_entry(out, 2, 0, "refine_tol", p->transcription.refine_tol, "fraction of each constraint's scale, 0 = off");
+    int_entry(out, 2, "refine_passes", p->transcription.refine_passes, "mesh-refinement re-solves at most");
 
     fputs("solver:\n", out);
     number_entry(out, 2, 0, "tol", p->solver.tol, "Ipopt tol");

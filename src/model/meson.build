@@ -3,6 +3,7 @@ model_sources = files(
   'fdcheck.c',
   'ideal_push.c',
   'product_outputs.c',
+  'step_clearance.c',
   # --- geometry and paper-faithful models (paper work; edit only this block) ---
   'geometry.c',
   'paper.c',

@@ -29,7 +29,7 @@ tldr_status tldr_ocp_create(tldr_ocp **out, const tldr_ocp_settings *s, tldr_err
 
 static void free_layout(phase_layout *L)
 {
-    free(L->beta); free(L->path_idx); free(L->final_idx); free(L->mid_idx); free(L->jmask); free(L->hmask);
+    free(L->beta); free(L->hfrac); free(L->sfrac); free(L->path_idx); free(L->final_idx); free(L->mid_idx); free(L->rate_idx); free(L->jmask); free(L->hmask);
     free(L->hb_i); free(L->hb_j); free(L->hc_j); free(L->y); free(L->J); free(L->dynw);
     free(L->H); free(L->w); free(L->v); free(L->grad);
     memset(L, 0, sizeof *L);
@@ -37,8 +37,9 @@ static void free_layout(phase_layout *L)
 
 static void free_phase_arrays(tldr_phase *ph)
 {
-    /* every array of a phase lives in one block starting at x_lo */
+    /* every array of a phase lives in one block starting at x_lo; the mesh is separate */
     free(ph->x_lo);
+    free(ph->mesh);
 }
 
 void tldr_ocp_free(tldr_ocp *o)
@@ -79,7 +80,7 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     const int nx = model->nx, nu = model->nu, nc = model->nc, ny = nx + nu + nc;
     /* one block: 10 bound arrays (x: 6 of nx, u: 2 of nu, c: 4 of nc), lag 2*ny, scales, guesses */
     size_t total = (size_t)6 * nx + 2 * (size_t)nu + 4 * (size_t)nc + 2 * (size_t)ny + (size_t)(nx + nu + nc) +
-                   2 * (size_t)nx + (size_t)nu + 1;
+                   2 * (size_t)nx + 2 * (size_t)nu + 1;
     double *b = malloc(sizeof *b * total);
     if (!b) return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: out of memory");
     double *q = b;
@@ -90,7 +91,7 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     TAKE(ph->c_lo, nc); TAKE(ph->c_hi, nc); TAKE(ph->cf_lo, nc); TAKE(ph->cf_hi, nc);
     TAKE(ph->lag_lin, ny); TAKE(ph->lag_quad, ny);
     TAKE(ph->x_scale, nx); TAKE(ph->u_scale, nu); TAKE(ph->c_scale, nc);
-    TAKE(ph->x_guess0, nx); TAKE(ph->x_guessf, nx); TAKE(ph->u_guess, nu);
+    TAKE(ph->x_guess0, nx); TAKE(ph->x_guessf, nx); TAKE(ph->u_guess, nu); TAKE(ph->rate_quad, nu);
 #undef TAKE
     for (int i = 0; i < nx; i++) {
         ph->x_lo[i] = ph->x0_lo[i] = ph->xf_lo[i] = -INFINITY;
@@ -100,6 +101,7 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     }
     for (int i = 0; i < nu; i++) {
         ph->u_lo[i] = -INFINITY; ph->u_hi[i] = INFINITY; ph->u_scale[i] = 0; ph->u_guess[i] = NAN;
+        ph->rate_quad[i] = 0;
     }
     for (int i = 0; i < nc; i++) {
         ph->c_lo[i] = ph->cf_lo[i] = -INFINITY; ph->c_hi[i] = ph->cf_hi[i] = INFINITY; ph->c_scale[i] = 0;
@@ -196,30 +198,73 @@ int tldr_ocp_num_phases(const tldr_ocp *o) { return o->nphases; }
 tldr_phase *tldr_ocp_phase(tldr_ocp *o, int p) { return (p >= 0 && p < o->nphases) ? &o->phases[p] : NULL; }
 tldr_transcription tldr_ocp_transcription(const tldr_ocp *o) { return o->settings.transcription; }
 
+tldr_status tldr_ocp_set_mesh(tldr_ocp *o, int p, int intervals, const double *fr, tldr_error *err)
+{
+    if (o->built) return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: cannot change a mesh after build");
+    if (p < 0 || p >= o->nphases) return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: set_mesh: no phase %d", p);
+    if (intervals < 1 || intervals > 1000000)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: intervals must be in 1..1000000 (got %d)", p,
+                              intervals);
+    tldr_phase *ph = &o->phases[p];
+    double *mesh = NULL;
+    if (fr) {
+        if (fr[0] != 0.0 || fr[intervals] != 1.0)
+            return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: mesh must run from 0 to 1 (got %g .. %g)", p,
+                                  fr[0], fr[intervals]);
+        for (int k = 0; k < intervals; k++)
+            if (!(fr[k + 1] > fr[k]))
+                return tldr_error_set(err, TLDR_ERR_INVALID,
+                                      "ocp: phase %d: mesh fractions must increase (interval %d: %g .. %g)", p, k,
+                                      fr[k], fr[k + 1]);
+        mesh = malloc(sizeof(double) * (size_t)(intervals + 1));
+        if (!mesh) return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: phase %d: out of memory (mesh)", p);
+        memcpy(mesh, fr, sizeof(double) * (size_t)(intervals + 1));
+    }
+    free(ph->mesh);
+    ph->mesh = mesh;
+    ph->intervals = intervals;
+    return TLDR_OK;
+}
+
+/* Unit-interval coefficients; each interval's rows scale gamma by its length fraction hfrac_k. */
 static void set_transcription_tables(phase_layout *L, tldr_transcription tr, int N)
 {
-    const double n = (double)N;
     if (tr == TLDR_TRAPEZOID) {
         L->stride = 1; L->noffsets = 2; L->nsets = 1;
-        L->sets[0] = (defect_set){{-1, 1, 0}, {-0.5 / n, -0.5 / n, 0}};
+        L->sets[0] = (defect_set){{-1, 1, 0}, {-0.5, -0.5, 0}};
         L->npoints = N + 1;
     } else {
         L->stride = 2; L->noffsets = 3; L->nsets = 2;
         /* midpoint interpolation: x_m - (x_a + x_b)/2 - h/8 (f_a - f_b) */
-        L->sets[0] = (defect_set){{-0.5, 1, -0.5}, {-1.0 / (8 * n), 0, 1.0 / (8 * n)}};
+        L->sets[0] = (defect_set){{-0.5, 1, -0.5}, {-1.0 / 8, 0, 1.0 / 8}};
         /* Simpson: x_b - x_a - h/6 (f_a + 4 f_m + f_b) */
-        L->sets[1] = (defect_set){{-1, 0, 1}, {-1.0 / (6 * n), -4.0 / (6 * n), -1.0 / (6 * n)}};
+        L->sets[1] = (defect_set){{-1, 0, 1}, {-1.0 / 6, -4.0 / 6, -1.0 / 6}};
         L->npoints = 2 * N + 1;
     }
 }
 
-static void set_quadrature(phase_layout *L, tldr_transcription tr, int N)
+/* Interval fractions, point times and quadrature weights (trapezoid / Simpson per interval) from the mesh. */
+static void set_mesh_tables(phase_layout *L, tldr_transcription tr, int N, const double *mesh)
 {
-    for (int q = 0; q < L->npoints; q++) {
-        if (tr == TLDR_TRAPEZOID) L->beta[q] = (q == 0 || q == N) ? 0.5 / N : 1.0 / N;
-        else if (q % 2 == 1) L->beta[q] = 4.0 / (6.0 * N);
-        else L->beta[q] = (q == 0 || q == 2 * N) ? 1.0 / (6.0 * N) : 2.0 / (6.0 * N);
+    for (int k = 0; k < N; k++) L->hfrac[k] = mesh ? mesh[k + 1] - mesh[k] : 1.0 / N;
+    for (int q = 0; q < L->npoints; q++) L->beta[q] = 0;
+    double s = 0;
+    for (int k = 0; k < N; k++) {
+        const double h = L->hfrac[k];
+        if (tr == TLDR_TRAPEZOID) {
+            L->sfrac[k] = s;
+            L->beta[k] += 0.5 * h;
+            L->beta[k + 1] += 0.5 * h;
+        } else {
+            L->sfrac[2 * k] = s;
+            L->sfrac[2 * k + 1] = s + 0.5 * h;
+            L->beta[2 * k] += h / 6;
+            L->beta[2 * k + 1] += 4 * h / 6;
+            L->beta[2 * k + 2] += h / 6;
+        }
+        s = mesh ? mesh[k + 1] : (double)(k + 1) / N;
     }
+    L->sfrac[L->npoints - 1] = 1.0;
 }
 
 /* Hessian pattern within one point and its coupling with T (see transcription.c for the values). */
@@ -276,11 +321,14 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     set_transcription_tables(L, o->settings.transcription, ph->intervals);
     const size_t np = (size_t)L->npoints, nz = (size_t)L->nz, ny = (size_t)L->ny;
     L->beta = malloc(sizeof(double) * np);
+    L->sfrac = malloc(sizeof(double) * np);
+    L->hfrac = malloc(sizeof(double) * (size_t)ph->intervals);
     L->jmask = calloc(ny * nz + 1, 1);
     L->hmask = calloc(nz * nz + 1, 1);
     L->path_idx = malloc(sizeof(int) * (size_t)(ph->nc + 1));
     L->final_idx = malloc(sizeof(int) * (size_t)(ph->nc + 1));
     L->mid_idx = malloc(sizeof(int) * (size_t)(ph->nx + 1));
+    L->rate_idx = malloc(sizeof(int) * (size_t)(ph->nu + 1));
     L->y = malloc(sizeof(double) * np * ny);
     L->J = malloc(sizeof(double) * np * ny * nz);
     L->dynw = malloc(sizeof(double) * np * (size_t)ph->nx);
@@ -288,10 +336,10 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->w = malloc(sizeof(double) * ny);
     L->v = malloc(sizeof(double) * nz);
     L->grad = malloc(sizeof(double) * nz);
-    if (!L->beta || !L->jmask || !L->hmask || !L->path_idx || !L->final_idx || !L->mid_idx || !L->y || !L->J || !L->dynw ||
+    if (!L->beta || !L->sfrac || !L->hfrac || !L->jmask || !L->hmask || !L->path_idx || !L->final_idx || !L->mid_idx || !L->rate_idx || !L->y || !L->J || !L->dynw ||
         !L->H || !L->w || !L->v || !L->grad)
         return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: phase %d: out of memory (%zu points, nz %zu)", p, np, nz);
-    set_quadrature(L, o->settings.transcription, ph->intervals);
+    set_mesh_tables(L, o->settings.transcription, ph->intervals, ph->mesh);
     mdl->ops->jac_mask(mdl, L->jmask);
     mdl->ops->hess_mask(mdl, L->hmask);
     L->npath = L->nfinal = 0;
@@ -299,14 +347,14 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
         if (isfinite(ph->c_lo[j]) || isfinite(ph->c_hi[j])) L->path_idx[L->npath++] = j;
         if (isfinite(ph->cf_lo[j]) || isfinite(ph->cf_hi[j])) L->final_idx[L->nfinal++] = j;
     }
+    L->nrate = 0;
+    for (int j = 0; j < ph->nu; j++)
+        if (ph->rate_quad[j] != 0) L->rate_idx[L->nrate++] = j;
     L->nmid = 0;
     if (o->settings.transcription == TLDR_TRAPEZOID && o->settings.bound_midpoints)
         for (int i = 0; i < ph->nx; i++)
             if (isfinite(ph->x_lo[i]) || isfinite(ph->x_hi[i])) L->mid_idx[L->nmid++] = i;
-    for (int m = 0; m < TLDR_OCP_NSUB; m++) {
-        const double sf = (m + 1.0) / (TLDR_OCP_NSUB + 1.0), n = ph->intervals;
-        L->midset[m] = (defect_set){{1, 0, 0}, {(sf - 0.5 * sf * sf) / n, 0.5 * sf * sf / n, 0}};
-    }
+    L->midset[0] = (defect_set){{1, 0, 0}, {0.5, 0, 0}}; /* the Bernstein control point x_a + (h/2) f_a */
     tldr_status st = build_hessian_pattern(ph, L, err);
     if (st != TLDR_OK) return st;
     L->var_T = (*var)++;
@@ -344,7 +392,10 @@ static tldr_status validate_phase(const tldr_phase *ph, int p, tldr_error *err)
                                   p, ph->xf_lo[i], ph->xf_hi[i], nm, ph->x_lo[i], ph->x_hi[i]);
     }
     for (int i = 0; i < ph->nu; i++)
-        if (!(ph->u_lo[i] <= ph->u_hi[i]))
+        if (!(ph->rate_quad[i] >= 0) || !isfinite(ph->rate_quad[i]))
+            return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: control '%s' rate weight %g is not >= 0", p,
+                                  m->ops->var_info(m, TLDR_VAR_CONTROL, i).name, ph->rate_quad[i]);
+        else if (!(ph->u_lo[i] <= ph->u_hi[i]))
             return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: control '%s' bounds [%g, %g] are empty", p,
                                   m->ops->var_info(m, TLDR_VAR_CONTROL, i).name, ph->u_lo[i], ph->u_hi[i]);
     for (int i = 0; i < ph->nc; i++)
@@ -419,7 +470,7 @@ static double auto_scale(double given, const double *vals, int nvals)
     return s > 1e-12 ? s : 1.0;
 }
 
-static void refresh_bounds(tldr_ocp *o)
+void tldr_ocp_refresh_bounds(tldr_ocp *o)
 {
     for (int p = 0; p < o->nphases; p++) {
         const tldr_phase *ph = &o->phases[p];
@@ -497,7 +548,7 @@ tldr_status tldr_ocp_nlp(tldr_ocp *o, tldr_nlp *nlp, tldr_error *err)
         tldr_status st = validate_phase(&o->phases[p], p, err);
         if (st != TLDR_OK) return st;
     }
-    refresh_bounds(o);
+    tldr_ocp_refresh_bounds(o);
     o->have_y = o->have_J = 0;
     memset(nlp, 0, sizeof *nlp);
     nlp->n = o->n;
@@ -528,7 +579,7 @@ static double inside(double lo, double hi)
 tldr_status tldr_ocp_initial_guess(tldr_ocp *o, double *xn, tldr_error *err)
 {
     if (!o->built) return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: initial guess before build");
-    refresh_bounds(o);
+    tldr_ocp_refresh_bounds(o);
     for (int p = 0; p < o->nphases; p++) {
         const tldr_phase *ph = &o->phases[p];
         const phase_layout *L = &o->lay[p];
@@ -540,7 +591,7 @@ tldr_status tldr_ocp_initial_guess(tldr_ocp *o, double *xn, tldr_error *err)
         }
         xn[L->var_T] = clamp(T, ph->duration_lo_s, ph->duration_hi_s);
         for (int q = 0; q < L->npoints; q++) {
-            double s = (double)q / (double)(L->npoints - 1);
+            double s = L->sfrac[q];
             double *z = xn + L->var_z0 + (size_t)q * L->nz;
             const double *lo = o->x_lo + L->var_z0 + (size_t)q * L->nz, *hi = o->x_hi + L->var_z0 + (size_t)q * L->nz;
             for (int i = 0; i < ph->nx; i++) {

@@ -1,7 +1,8 @@
 /* Optimal-control problems and their direct-collocation transcription.
  *
  * A problem has one or more phases in sequence. Phase p runs a model (src/model/model.h) over a duration T_p
- * (fixed or free, bounded) on a uniform mesh of N_p intervals, and starts when phase p-1 ends.
+ * (fixed or free, bounded) on a mesh of N_p intervals (uniform unless set with tldr_ocp_set_mesh; the mesh is a
+ * fixed set of fractions of T_p), and starts when phase p-1 ends.
  *
  *   minimise   sum_p [ w_T,p T_p + integral over phase p of L_p(y) dt ]
  *   L_p(y)   = sum_j lag_lin[j] y_j + lag_quad[j] y_j^2,      y = (x, u, c(x, u))   (states, controls, outputs)
@@ -37,6 +38,8 @@ typedef struct tldr_phase {
     const tldr_model *model; /* borrowed; must outlive the ocp */
     int nx, nu, nc;
     int intervals;
+    double *mesh;                        /* intervals + 1 fractions of the duration, 0 = mesh[0] < ... < mesh[N] = 1;
+                                          * owned by the ocp (tldr_ocp_set_mesh); NULL: uniform */
     double duration_lo_s, duration_hi_s; /* fixed duration: lo == hi */
     double duration_guess_s;             /* NAN: automatic */
     double duration_scale_s;             /* 0: automatic */
@@ -44,6 +47,11 @@ typedef struct tldr_phase {
     double *x_lo, *x_hi, *u_lo, *u_hi, *c_lo, *c_hi;
     double *x0_lo, *x0_hi, *xf_lo, *xf_hi, *cf_lo, *cf_hi;
     double *lag_lin, *lag_quad;            /* nx + nu + nc, over y = (x, u, c) */
+    /* nu: control-rate penalty  sum_j rate_quad[j] sum_q (u_{q+1,j} - u_{q,j})^2 / (s_{q+1} - s_q)  over
+     * consecutive points q (s = the point's fraction of the phase): the integral of (du_j/ds)^2 ds, a smoothness
+     * regulariser in the phase's normalised time (independent of T, so the objective stays linear in T). It
+     * damps the trapezoid's odd-even control chatter, which the state equations cannot see. */
+    double *rate_quad;
     double *x_scale, *u_scale, *c_scale;   /* 0: automatic */
     double *x_guess0, *x_guessf, *u_guess; /* straight-line initial guess; NAN: automatic */
 } tldr_phase;
@@ -53,9 +61,10 @@ typedef struct tldr_ocp tldr_ocp; /* opaque */
 typedef struct tldr_ocp_settings {
     tldr_transcription transcription;
     double obj_scale; /* 0: 1 */
-    /* Trapezoid: also bound the quadratic state interpolant at every interval midpoint (default 1). Without it a
-     * state bound holds at the nodes only, and the interpolated schedule can overshoot it between them by up to
-     * h |delta f| / 8. (Hermite–Simpson bounds its midpoints anyway: they are collocation points.) */
+    /* Trapezoid: also keep the quadratic state interpolant inside the state bounds over every whole interval (default
+     * 1), by bounding its middle Bernstein control point x_a + (h/2) f_a (docs/ocp.md §7). Without it a state bound
+     * holds at the nodes only, and the interpolated schedule can overshoot it between them by up to h |delta f| / 8.
+     * (Hermite–Simpson bounds its midpoints, which are collocation points, but not the cubic between them.) */
     int bound_midpoints;
 } tldr_ocp_settings;
 
@@ -67,6 +76,10 @@ void tldr_ocp_free(tldr_ocp *ocp);
 /* Appends a phase; *phase points into the ocp (valid until tldr_ocp_free). */
 tldr_status tldr_ocp_add_phase(tldr_ocp *ocp, const tldr_model *model, int intervals, tldr_phase **phase,
                                tldr_error *err);
+
+/* Replaces phase p's mesh before build: `intervals` intervals with boundaries at fractions[0..intervals] of the
+ * duration (strictly increasing from 0 to 1; copied). NULL fractions: uniform. */
+tldr_status tldr_ocp_set_mesh(tldr_ocp *ocp, int p, int intervals, const double *fractions, tldr_error *err);
 
 /* Requires x_{to_phase}(start)[to_state] = x_{to_phase-1}(end)[from_state]; to_phase >= 1. */
 tldr_status tldr_ocp_link(tldr_ocp *ocp, int to_phase, int from_state, int to_state, tldr_error *err);
@@ -100,6 +113,7 @@ typedef struct tldr_phase_solution {
     int nx, nu, nc, intervals, npoints; /* npoints = N+1 (trapezoid) or 2N+1 (Hermite–Simpson) */
     double t0_s, duration_s;
     double *t;      /* npoints times [s] */
+    double *mesh;   /* intervals + 1 interval boundaries as fractions of the duration */
     double *x;      /* npoints * nx, row per point */
     double *u;      /* npoints * nu */
     double *c;      /* npoints * nc, path outputs */
@@ -120,11 +134,72 @@ tldr_status tldr_ocp_extract(tldr_ocp *ocp, const double *xnlp, tldr_solution *s
 /* Writes a solution of this ocp back into an NLP vector (warm start). Meshes must match. */
 tldr_status tldr_ocp_pack(const tldr_ocp *ocp, const tldr_solution *sol, double *xnlp, tldr_error *err);
 
+/* Initial guess from a solution on any mesh (built ocp; NLP vector of n values): every point takes the state and
+ * control of src's interpolant at its time, clamped into its bounds. Same phase count: phase by phase, durations
+ * from src. One phase and src with several (e.g. a scheduled solution warm-starting a contact-implicit one): on
+ * src's concatenated time axis, duration = src's final time. Every src phase must have this ocp's nx and nu (the
+ * same variables in the same order). */
+tldr_status tldr_ocp_guess_from(tldr_ocp *ocp, const tldr_solution *src, double *xnlp, tldr_error *err);
+
 void tldr_solution_free(tldr_solution *sol);
 
 /* State and control at time t (absolute, s) through the transcription's interpolant: trapezoid — controls linear,
  * states quadratic; Hermite–Simpson — states cubic, controls quadratic. t is clamped into the phase; the phase is the
  * one containing t (the later one at a boundary). x and/or u may be NULL. */
 tldr_status tldr_solution_eval(const tldr_solution *sol, double t, int *phase, double *x, double *u, tldr_error *err);
+
+/* The same within phase p only: t (absolute, s) is clamped into that phase. */
+tldr_status tldr_solution_eval_phase(const tldr_solution *sol, int p, double t, double *x, double *u, tldr_error *err);
+
+/* ---- Multipliers on another mesh (warm start of a refined problem) ---- */
+
+/* A solved NLP's multipliers per unit of time, independent of the mesh: bound and path multipliers divided by
+ * their point's quadrature weight, Bernstein-bound rows by their interval's length, defect multipliers (costate
+ * estimates) as they are. Owned; free with tldr_duals_free. */
+typedef struct tldr_phase_duals {
+    int nz, nc, nx, intervals, npoints, nsets;
+    double *sfrac;                /* npoints: point times as fractions of the phase */
+    double *zl, *zu;              /* npoints * nz */
+    double *path;                 /* npoints * nc (0 for an output without path bounds) */
+    double *defect;               /* intervals * nsets * nx */
+    double *mid;                  /* intervals * nx (0 for a state without bounds) */
+    double *final;                /* nc */
+    double zl_T, zu_T;            /* the duration's bound multipliers */
+} tldr_phase_duals;
+
+typedef struct tldr_duals {
+    int nphases;
+    tldr_phase_duals *phases;
+    int nrest;     /* link and jump rows, copied as they are (their count does not depend on the mesh) */
+    double *rest;
+} tldr_duals;
+
+/* From the multipliers lambda (m), z_lo, z_hi (n) of a solve of this ocp. */
+tldr_status tldr_ocp_duals_extract(const tldr_ocp *ocp, const double *lambda, const double *z_lo, const double *z_hi,
+                                   tldr_duals *d, tldr_error *err);
+/* Multipliers for this ocp (same phases, models and bounded outputs; any meshes) interpolated from d. */
+tldr_status tldr_ocp_duals_guess(const tldr_ocp *ocp, const tldr_duals *d, double *lambda, double *z_lo, double *z_hi,
+                                 tldr_error *err);
+void tldr_duals_free(tldr_duals *d);
+
+/* ---- Feasibility between the collocation points ---- */
+
+/* The worst bound violation found by tldr_ocp_check_between, relative to the quantity's scale (the NLP's scale:
+ * given, or automatic from the bounds; see above). */
+typedef struct tldr_ocp_violation {
+    double worst;        /* max over samples of (violation / scale), 0 when every sample is feasible */
+    int phase, interval; /* where (-1 when worst == 0) */
+    double t_s;          /* absolute time of that sample */
+    char what[80];       /* e.g. "state ldot_1 above its upper bound" */
+} tldr_ocp_violation;
+
+/* Resamples a solution of this (built) ocp through the transcription's interpolant at `samples` equal sub-steps of
+ * every interval (the interior fractions j / samples, j = 1 .. samples - 1; the points themselves are the NLP's)
+ * and measures every state, control and path-output bound there (boundary conditions are at the points only).
+ * per_interval, if not NULL, receives each interval's worst relative violation: phase 0's intervals first, then
+ * phase 1's, ... (sum of the phases' intervals values). Outputs use the bounds the ocp holds now (a homotopy's
+ * relaxed bounds at their current values). */
+tldr_status tldr_ocp_check_between(tldr_ocp *ocp, const tldr_solution *sol, int samples, double *per_interval,
+                                   tldr_ocp_violation *worst, tldr_error *err);
 
 #endif

@@ -4,8 +4,8 @@
 
 #include "ocp/ocp.h"
 
-/* A defect row set: row = sum_o alpha[o] x_{q+o}[i] + T sum_o gamma[o] f_{q+o}[i], q = stride * interval.
- * gamma already includes the 1/N of h = T/N. */
+/* A defect row set: row = sum_o alpha[o] x_{q+o}[i] + T hfrac_k sum_o gamma[o] f_{q+o}[i], q = stride * k, for
+ * interval k of length h_k = hfrac_k T (gamma is for a unit interval). */
 typedef struct defect_set {
     double alpha[3], gamma[3];
 } defect_set;
@@ -15,19 +15,23 @@ typedef struct phase_layout {
     int stride, noffsets, nsets; /* trapezoid: 1, 2, 1; Hermite–Simpson: 2, 3, 2 */
     defect_set sets[2];
     double *beta;              /* npoints quadrature weights, sum 1 (integral = T sum beta_q L_q) */
+    double *hfrac;             /* intervals: interval lengths as fractions of T (sum 1) */
+    double *sfrac;             /* npoints: each point's time as a fraction of T */
     int var_T;                 /* NLP index of the duration */
     int var_z0;                /* NLP index of point 0's z; point q at var_z0 + q * nz */
     int row_def0;              /* first defect row: interval k, set s, state i at row_def0 + (k*nsets + s)*nx + i */
     int npath, *path_idx;      /* outputs bounded at every point */
+    int nrate, *rate_idx;      /* controls with a rate penalty (rate_quad != 0) */
     int row_path0;             /* point q, path j at row_path0 + q * npath + j */
     int nfinal, *final_idx;    /* outputs bounded at the final point only */
     int row_final0;
-    /* Trapezoid only: bounds on the quadratic state interpolant inside each interval, at fractions s = 1/4, 1/2, 3/4:
-     * x(s) = x_a + h ((s - s^2/2) f_a + (s^2/2) f_b), for states with a finite bound, so the exported (interpolated)
-     * schedule respects them between nodes too. */
-#define TLDR_OCP_NSUB 3
+    /* Trapezoid only: the quadratic state interpolant x(s) = x_a + h ((s - s^2/2) f_a + (s^2/2) f_b) of each interval
+     * in Bernstein form has control points x_a, x_a + (h/2) f_a and x_b (the last by the defect). The curve lies in
+     * their convex hull, so bounding the middle one as well keeps the whole interpolant (the exported schedule)
+     * within the state bounds, not just sampled points of it. One row per interval and bounded state. */
+#define TLDR_OCP_NSUB 1
     int nmid, *mid_idx;        /* bounded states */
-    defect_set midset[TLDR_OCP_NSUB]; /* alpha = (1, 0), gamma = ((s - s^2/2)/N, (s^2/2)/N) */
+    defect_set midset[TLDR_OCP_NSUB]; /* alpha = (1, 0), gamma = (1/2, 0) (times hfrac_k) */
     int row_mid0;              /* interval k, sub-point m, bounded state j at row_mid0 + (k * NSUB + m) * nmid + j */
     unsigned char *jmask, *hmask; /* model masks */
     int nhb, *hb_i, *hb_j;     /* Hessian block pattern within a point (lower triangle, i >= j) */
@@ -68,6 +72,9 @@ struct tldr_ocp {
     double *x_cached; /* the x at which y and J were evaluated */
     int have_y, have_J;
 };
+
+/* ocp.c: NLP bounds and scales from the phases' current values */
+void tldr_ocp_refresh_bounds(tldr_ocp *o);
 
 /* transcription.c */
 extern const tldr_nlp_ops tldr_ocp_nlp_ops;

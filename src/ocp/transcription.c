@@ -1,7 +1,7 @@
 /* NLP callbacks of the collocation transcription: objective, defects, path rows, links, and their exact
  * derivatives assembled from the model's dense per-point derivatives (see ocp.h for the formulation).
  *
- * Defect row (interval k, set s, state i):  sum_o alpha_o x_{q+o}[i] + T sum_o gamma_o f_{q+o}[i]
+ * Defect row (interval k, set s, state i):  sum_o alpha_o x_{q+o}[i] + T hfrac_k sum_o gamma_o f_{q+o}[i]
  * Objective:                                sum_p w_T T_p + T_p sum_q beta_q L(y_q)
  * Both are linear in T, which keeps the T-T Hessian entry zero and makes T-z entries first derivatives. */
 #include "ocp/ocp_internal.h"
@@ -66,6 +66,22 @@ static void lagrange_grad(const tldr_phase *ph, const phase_layout *L, const dou
     }
 }
 
+/* The control-rate penalty of a phase: sum_j w_j sum_q (u_{q+1,j} - u_{q,j})^2 / ds_q (ocp.h, rate_quad). */
+static double rate_value(const tldr_phase *ph, const phase_layout *L, const double *x)
+{
+    double s = 0;
+    for (int q = 0; q + 1 < L->npoints; q++) {
+        const double ds = L->sfrac[q + 1] - L->sfrac[q];
+        const double *za = x + L->var_z0 + (size_t)q * L->nz, *zb = za + L->nz;
+        for (int jj = 0; jj < L->nrate; jj++) {
+            const int j = ph->nx + L->rate_idx[jj];
+            const double d = zb[j] - za[j];
+            s += ph->rate_quad[L->rate_idx[jj]] * d * d / ds;
+        }
+    }
+    return s;
+}
+
 static int lagrange_active(const tldr_phase *ph)
 {
     for (int j = 0; j < ph->nx + ph->nu + ph->nc; j++)
@@ -84,6 +100,7 @@ static tldr_status eval_f(void *ctx, const double *x, int new_x, double *f, tldr
         const phase_layout *L = &o->lay[p];
         const double T = x[L->var_T];
         s += ph->mayer_duration * T;
+        if (L->nrate) s += rate_value(ph, L, x);
         if (!lagrange_active(ph)) continue;
         double integral = 0;
         for (int q = 0; q < L->npoints; q++)
@@ -107,13 +124,23 @@ static tldr_status eval_grad_f(void *ctx, const double *x, int new_x, double *gr
         phase_layout *L = &o->lay[p];
         const double T = x[L->var_T];
         grad[L->var_T] = ph->mayer_duration;
+        for (int q = 0; q + 1 < L->npoints && L->nrate; q++) { /* control-rate penalty */
+            const double ds = L->sfrac[q + 1] - L->sfrac[q];
+            const size_t a = (size_t)L->var_z0 + (size_t)q * L->nz, b = a + L->nz;
+            for (int jj = 0; jj < L->nrate; jj++) {
+                const int j = ph->nx + L->rate_idx[jj];
+                const double g = 2 * ph->rate_quad[L->rate_idx[jj]] * (x[b + j] - x[a + j]) / ds;
+                grad[b + j] += g;
+                grad[a + j] -= g;
+            }
+        }
         if (!lagrange_active(ph)) continue;
         for (int q = 0; q < L->npoints; q++) {
             const double *z = point_z(o, L, x, q), *y = L->y + (size_t)q * L->ny;
             grad[L->var_T] += L->beta[q] * lagrange_value(ph, z, y + ph->nx);
             lagrange_grad(ph, L, z, y, L->J + (size_t)q * L->ny * L->nz, L->grad);
             double *gz = grad + L->var_z0 + (size_t)q * L->nz;
-            for (int j = 0; j < L->nz; j++) gz[j] = T * L->beta[q] * L->grad[j];
+            for (int j = 0; j < L->nz; j++) gz[j] += T * L->beta[q] * L->grad[j];
         }
     }
     return TLDR_OK;
@@ -137,7 +164,8 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
                 for (int off = 0; off < L->noffsets; off++) {
                     int q = L->stride * k + off;
                     const double *z = point_z(o, L, x, q), *f = L->y + (size_t)q * L->ny;
-                    for (int i = 0; i < nx; i++) row[i] += d->alpha[off] * z[i] + T * d->gamma[off] * f[i];
+                    const double Tg = T * L->hfrac[k] * d->gamma[off];
+                    for (int i = 0; i < nx; i++) row[i] += d->alpha[off] * z[i] + Tg * f[i];
                 }
             }
         for (int q = 0; q < L->npoints; q++)
@@ -153,7 +181,7 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
                     for (int off = 0; off < 2; off++) {
                         const int q = k + off;
                         v += L->midset[m].alpha[off] * point_z(o, L, x, q)[i] +
-                             T * L->midset[m].gamma[off] * L->y[(size_t)q * L->ny + i];
+                             T * L->hfrac[k] * L->midset[m].gamma[off] * L->y[(size_t)q * L->ny + i];
                     }
                     g[L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + j] = v;
                 }
@@ -184,16 +212,17 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
         n++;                                                   \
     } while (0)
 
-/* One row sum_o alpha_o x_{q+o}[i] + T sum_o gamma_o f_{q+o}[i] (q = stride k): T column first, then each point's
- * columns. Structure (row/col) or values; returns the number of entries. */
+/* One row sum_o alpha_o x_{q+o}[i] + T hfrac_k sum_o gamma_o f_{q+o}[i] (q = stride k): T column first, then each
+ * point's columns. Structure (row/col) or values; returns the number of entries. */
 static int emit_linear_dyn_row(const phase_layout *L, const defect_set *d, int noffsets, int k, int stride, int i,
                                int r, double T, int *row, int *col, double *values)
 {
     const int nz = L->nz;
+    const double hk = L->hfrac[k];
     int n = 0;
     double dT = 0;
     if (values)
-        for (int off = 0; off < noffsets; off++) dT += d->gamma[off] * L->y[(size_t)(stride * k + off) * L->ny + i];
+        for (int off = 0; off < noffsets; off++) dT += hk * d->gamma[off] * L->y[(size_t)(stride * k + off) * L->ny + i];
     EMIT(r, L->var_T, dT);
     for (int off = 0; off < noffsets; off++) {
         int q = stride * k + off, c0 = L->var_z0 + q * nz;
@@ -202,7 +231,7 @@ static int emit_linear_dyn_row(const phase_layout *L, const defect_set *d, int n
         for (int j = 0; j < nz; j++) {
             int lin = (j == i && d->alpha[off] != 0), dyn = (mrow[j] && d->gamma[off] != 0);
             if (!lin && !dyn) continue;
-            EMIT(r, c0 + j, values ? (lin ? d->alpha[off] : 0) + (dyn ? T * d->gamma[off] * Jrow[j] : 0) : 0);
+            EMIT(r, c0 + j, values ? (lin ? d->alpha[off] : 0) + (dyn ? T * hk * d->gamma[off] * Jrow[j] : 0) : 0);
         }
     }
     return n;
@@ -293,6 +322,16 @@ void tldr_ocp_hess_structure(const tldr_ocp *o, int *row, int *col, int *count)
             for (int e = 0; e < L->nhc; e++, n++)
                 if (row) { row[n] = c0 + L->hc_j[e]; col[n] = L->var_T; }
         }
+        /* control-rate penalty: (u_q, u_q), (u_{q+1}, u_{q+1}), (u_{q+1}, u_q) per pair; duplicates are summed */
+        for (int q = 0; q + 1 < L->npoints; q++)
+            for (int jj = 0; jj < L->nrate; jj++, n += 3)
+                if (row) {
+                    const int a = L->var_z0 + q * L->nz + o->phases[p].nx + L->rate_idx[jj], b = a + L->nz;
+                    row[n] = col[n] = a;
+                    row[n + 1] = col[n + 1] = b;
+                    row[n + 2] = b;
+                    col[n + 2] = a;
+                }
     }
     for (int k = 0; k < o->njumps; k++) { /* may repeat entries of the block above: Ipopt sums duplicates */
         const ocp_jump *j = &o->jumps[k];
@@ -368,7 +407,8 @@ static tldr_status eval_h(void *ctx, const double *x, int new_x, double sigma, c
                 for (int off = 0; off < L->noffsets; off++) {
                     if (d->gamma[off] == 0) continue;
                     double *dw = L->dynw + (size_t)(L->stride * k + off) * nx;
-                    for (int i = 0; i < nx; i++) dw[i] += lam[i] * d->gamma[off];
+                    const double g = L->hfrac[k] * d->gamma[off];
+                    for (int i = 0; i < nx; i++) dw[i] += lam[i] * g;
                 }
             }
         for (int k = 0; k < ph->intervals; k++)
@@ -377,7 +417,7 @@ static tldr_status eval_h(void *ctx, const double *x, int new_x, double sigma, c
                     const double lam = lambda[L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + jj];
                     const int i = L->mid_idx[jj];
                     for (int off = 0; off < 2; off++)
-                        L->dynw[(size_t)(k + off) * nx + i] += lam * L->midset[m].gamma[off];
+                        L->dynw[(size_t)(k + off) * nx + i] += lam * L->hfrac[k] * L->midset[m].gamma[off];
                 }
         for (int q = 0; q < L->npoints; q++) {
             st = point_hessian(o, p, ph, L, x, q, sigma, lambda, err);
@@ -385,6 +425,13 @@ static tldr_status eval_h(void *ctx, const double *x, int new_x, double sigma, c
             for (int e = 0; e < L->nhb; e++) values[n++] = L->H[L->hb_i[e] * nz + L->hb_j[e]];
             for (int e = 0; e < L->nhc; e++) values[n++] = L->v[L->hc_j[e]];
         }
+        for (int q = 0; q + 1 < L->npoints; q++)
+            for (int jj = 0; jj < L->nrate; jj++) {
+                const double c = 2 * sigma * ph->rate_quad[L->rate_idx[jj]] / (L->sfrac[q + 1] - L->sfrac[q]);
+                values[n++] = c;
+                values[n++] = c;
+                values[n++] = -c;
+            }
     }
     for (int k = 0; k < o->njumps; k++) {
         ocp_jump *j = &o->jumps[k];

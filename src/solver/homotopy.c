@@ -7,6 +7,13 @@ tldr_status tldr_solver_homotopy(const double *params, int nsteps, tldr_homotopy
                                  const tldr_solver_settings *s, double *x, tldr_homotopy_result *res,
                                  tldr_error *err)
 {
+    return tldr_solver_homotopy_duals(params, nsteps, update, ctx, s, x, NULL, NULL, NULL, res, err);
+}
+
+tldr_status tldr_solver_homotopy_duals(const double *params, int nsteps, tldr_homotopy_update update, void *ctx,
+                                       const tldr_solver_settings *s, double *x, double *lambda, double *z_lo,
+                                       double *z_hi, tldr_homotopy_result *res, tldr_error *err)
+{
     memset(res, 0, sizeof *res);
     if (nsteps < 1 || nsteps > TLDR_HOMOTOPY_MAX_STEPS)
         return tldr_error_set(err, TLDR_ERR_INVALID, "homotopy: %d steps (allowed 1..%d)", nsteps,
@@ -17,7 +24,8 @@ tldr_status tldr_solver_homotopy(const double *params, int nsteps, tldr_homotopy
     const int n = nlp.n, m = nlp.m;
     double *buf = malloc(sizeof(double) * (size_t)(3 * n + m + n) + 1);
     if (!buf) return tldr_error_set(err, TLDR_ERR_NOMEM, "homotopy: out of memory");
-    double *lam = buf, *zl = lam + m, *zu = zl + n, *xbest = zu + n;
+    double *lam = lambda ? lambda : buf, *zl = z_lo ? z_lo : buf + m, *zu = z_hi ? z_hi : buf + m + n;
+    double *xbest = buf + m + 2 * n;
     memcpy(xbest, x, sizeof(double) * (size_t)n);
     tldr_solver_settings ws = *s;
     for (int k = 0; k < nsteps; k++) {

@@ -28,4 +28,10 @@ tldr_status tldr_solver_homotopy(const double *params, int nsteps, tldr_homotopy
                                  const tldr_solver_settings *s, double *x, tldr_homotopy_result *res,
                                  tldr_error *err);
 
+/* The same, also returning the last converged step's multipliers in lambda (m), z_lo, z_hi (n) when not NULL (the
+ * NLP's sizes are those of params[0]'s update); after a failed step they hold that step's last iterate's. */
+tldr_status tldr_solver_homotopy_duals(const double *params, int nsteps, tldr_homotopy_update update, void *ctx,
+                                       const tldr_solver_settings *s, double *x, double *lambda, double *z_lo,
+                                       double *z_hi, tldr_homotopy_result *res, tldr_error *err);
+
 #endif

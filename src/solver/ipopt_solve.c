@@ -173,6 +173,8 @@ static int set_options(IpoptProblem p, const tldr_solver_settings *s, int has_sc
         ok &= AddIpoptNumOption(p, "warm_start_bound_push", 1e-9);
         ok &= AddIpoptNumOption(p, "warm_start_mult_bound_push", 1e-9);
         ok &= AddIpoptNumOption(p, "mu_init", s->warm_mu_init);
+    } else if (s->mu_init > 0) {
+        ok &= AddIpoptNumOption(p, "mu_init", s->mu_init);
     }
     if (deriv_file) {
         ok &= AddIpoptStrOption(p, "derivative_test", s->limited_memory ? "first-order" : "second-order");

@@ -19,6 +19,9 @@ typedef struct tldr_solver_settings {
     double derivative_test_tol; /* relative tolerance of the derivative test, default 1e-5 */
     int warm_start;         /* 1: use the given multipliers (warm_start_init_point yes); default 0 */
     double warm_mu_init;    /* barrier parameter to restart from when warm starting, default 1e-4 */
+    double mu_init;         /* barrier parameter of a cold start (primal guess only), default 0 = Ipopt's 0.1; a small
+                             * value keeps a good primal guess (e.g. a solution on a coarser mesh) near the boundary
+                             * where it already is */
     /* MUMPS ordering, default 0 (AMD). Ipopt's default (7, automatic) picks SCOTCH on larger KKT systems, and
      * Debian's SCOTCH seeds its random generator per run: the iterates, iteration counts and results then differ
      * from run to run. A fixed ordering keeps solves reproducible (same binary, same input, same answer). */

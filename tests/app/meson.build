@@ -25,3 +25,7 @@ test('climb', executable('test_climb', 'test_climb.c', include_directories : tes
 test('shipped', executable('test_shipped', 'test_shipped.c', include_directories : test_inc,
   dependencies : [app_dep]), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 600)
 # --- end lead block ---
+# --- scheduled ---
+test('scheduled', executable('test_scheduled', 'test_scheduled.c', include_directories : test_inc,
+  dependencies : [app_dep]), protocol : 'tap', suite : 'app-scheduled', timeout : 300)
+# --- end scheduled ---

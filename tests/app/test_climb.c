@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "app/rod_geometry.h"
 #include "app/solve.h"
 #include "model/consistent.h"
 #include "model/consistent_impact.h"
@@ -66,6 +67,29 @@ int main(void)
         tap_ok(cone_min >= -1e-6 * Mg, "edge reaction inside its friction cone (min margin %.4g N)", cone_min);
         tap_ok(clear_min >= -1e-8, "sphere stays off the lower ground while pivoting (min clearance %.3g m)", clear_min);
         tap_diag("climb from the edge: final time %.6f s, objective %.9f", rep.solution.final_time_s, rep.solution.objective);
+        tap_ok(rep.step_intrusion_m == 0.0 && rep.step_intrusion_rod == -1,
+               "no rod tip enters the step, sampled at 10 per interval (deepest %.3g m)", rep.step_intrusion_m);
+        /* the check sees an intrusion: every rod fully extended while pivoting puts the forward tips into the
+         * step; the deepest at the points, computed here from the geometry (tip = C + (r + l)(-sin z, -cos z)) */
+        tldr_phase_solution *pw = &rep.solution.phases[rep.solution.nphases - 1];
+        double want = 0;
+        for (int q = 0; q < pw->npoints; q++) {
+            double *x = pw->x + (size_t)q * pw->nx, *xd = pw->xdot + (size_t)q * pw->nx;
+            const double phi = tldr_consistent_edge_phi0(cp) - (x[0] - tldr_consistent_edge_theta(cp));
+            const double cx = cp->x_e - cp->r * sin(phi), cy = cp->h + cp->r * cos(phi);
+            for (int i = 0; i < cp->K; i++) {
+                x[tldr_consistent_ix_l(cp->K, i)] = cp->l_max;
+                xd[tldr_consistent_ix_l(cp->K, i)] = 0;
+                const double z = x[0] + cp->phase + 2 * 3.14159265358979323846 * i / cp->K;
+                const double tx = cx - (cp->r + cp->l_max) * sin(z), ty = cy - (cp->r + cp->l_max) * cos(z);
+                want = fmax(want, fmin(tx - cp->x_e, cp->h - ty));
+            }
+        }
+        tldr_step_intrusion si;
+        int okc = tldr_rod_step_intrusion(&rep, 10, &si, &err) == TLDR_OK;
+        tap_ok(okc && want > 1e-3 && si.depth_m >= want - 1e-12 && si.rod >= 0,
+               "rods forced to full stroke: intrusion found, %.4g m by rod %d (deepest at the points %.4g m)", si.depth_m,
+               si.rod, want);
     }
     tldr_solve_report_free(&rep);
 
@@ -79,7 +103,9 @@ int main(void)
         const double want = tldr_consistent_impact_theta_dot(&rep.rods, xm);
         tap_diag("impact: theta_dot %.6f -> %.6f rad/s (map %.6f); final time %.6f s", xm[1], xp[1], want,
                  rep.solution.final_time_s);
-        tap_ok(fabs(xp[1] - want) < 1e-8 && fabs(xp[0] - xm[0]) < 1e-12, "the pivot starts from the impact map's state");
+        tap_ok(fabs(xp[1] - want) < 1e-8 && fabs(xp[0] - xm[0]) < 1e-9, /* the jump rows hold to Ipopt tol 1e-9 */
+               "the pivot starts from the impact map's state (theta_dot off by %.1e rad/s, theta by %.1e rad)",
+               xp[1] - want, xp[0] - xm[0]);
         tap_ok(xm[1] >= -1e-9, "the sphere meets the edge moving forward or at rest (theta_dot- = %.4f)", xm[1]);
     }
     tldr_solve_report_free(&rep);

@@ -1,9 +1,10 @@
-/* Rod tasks end to end (YAML text -> contact-implicit OCP -> homotopy -> solution), checked after the fact:
- * - every bound and path constraint holds at the collocation points (1e-6 of its scale), and at 10x the collocation
- *   resolution through the transcription's interpolant within 1e-2 of its scale for states and controls (the
- *   trapezoid also bounds its state interpolant at quarter points) and 5e-2 for path outputs. Measured at N = 20:
- *   about 4e-3 (states) and 2.3e-2 (the relaxed complementarity lambda_i vt_i at a contact change). Closing this
- *   gap to 1e-4 needs mesh refinement near contact changes or jerk-limited rods (not done yet);
+/* Rod tasks end to end (YAML text -> contact-implicit OCP -> homotopy -> mesh refinement -> solution), checked after
+ * the fact:
+ * - every bound and path constraint holds at the collocation points (1e-6 of its scale), and, resampled here at 10x
+ *   the collocation resolution through the transcription's interpolant (independently of the refinement's own
+ *   check), within 1e-4 of its scale. States hold their bounds over whole intervals by construction (the
+ *   trapezoid bounds its interpolant's Bernstein control point), controls are linear between points, so what the
+ *   refinement has to fix are the path outputs (forces, equation-of-motion residual, complementarity products);
  * - the roll reaches its target at rest, and some rod really pushed (sequencing is an output);
  * - a leverage-only roll never has a rod pushing on the ground and still reaches its target;
  * - the rod report (contact intervals, peak forces) agrees with the schedule. */
@@ -30,7 +31,7 @@ static const char *base_yaml =
     "horizon: 60\n"
     "regularization: %g\n"
     "transcription:\n"
-    "  method: %s\n  intervals: 20\n";
+    "  method: %s\n  intervals: 20\n  refine_passes: %d\n";
 
 typedef struct worst { double between, between_out, at_points; char what_between[128], what_out[128], what_points[128]; } worst;
 
@@ -83,7 +84,8 @@ static void check_at(const tldr_solve_report *rep, double t, int at_point, worst
         if (!isfinite(ph->c_lo[j]) && !isfinite(ph->c_hi[j])) continue;
         const char *nm = m->ops->var_info(m, TLDR_VAR_OUTPUT, j).name;
         double sc = strncmp(nm, "gap", 3) == 0 ? cp->r : strncmp(nm, "lamgap", 6) == 0 ? Mg * cp->r
-                  : strncmp(nm, "lam_vt", 6) == 0 ? Mg * cp->v_max : strncmp(nm, "F_", 2) == 0 ? cp->F_max : Mg;
+                  : strncmp(nm, "lam_vt", 6) == 0 ? Mg * cp->v_max : strncmp(nm, "F_", 2) == 0 ? cp->F_max
+                  : strncmp(nm, "eom_", 4) == 0 ? Mg * cp->r : Mg;
         double c = y[m->nx + j];
         note_out(w, fmax(ph->c_lo[j] - c, c - ph->c_hi[j]), sc, at_point, nm, t);
     }
@@ -91,11 +93,12 @@ static void check_at(const tldr_solve_report *rep, double t, int at_point, worst
 
 static const char *method = "trapezoid";
 static double reg = 1e-4;
+static int passes = 4;
 
 static int solve(const char *leverage, tldr_problem *p, tldr_solve_report *rep)
 {
     char text[2048];
-    snprintf(text, sizeof text, base_yaml, leverage, reg, method);
+    snprintf(text, sizeof text, base_yaml, leverage, reg, method, passes);
     tldr_error err = {0};
     if (tldr_problem_parse_string(text, "rod-test", p, &err) != TLDR_OK) {
         tap_diag("parse: %s", err.msg);
@@ -111,21 +114,30 @@ static void resample_check(const tldr_solve_report *rep, const char *what)
     const tldr_phase_solution *ps = &rep->solution.phases[0];
     worst w = {0, 0, 0, "", "", ""};
     for (int q = 0; q < ps->npoints; q++) check_at(rep, ps->t[q], 1, &w);
-    const int n = 10 * ps->intervals;
-    for (int k = 0; k <= n; k++) check_at(rep, ps->t0_s + ps->duration_s * k / n, k % 10 == 0, &w);
+    for (int k = 0; k < ps->intervals; k++) /* the mesh may be non-uniform after refinement */
+        for (int j = 0; j <= 10; j++)
+            check_at(rep, ps->t0_s + ps->duration_s * (ps->mesh[k] + (ps->mesh[k + 1] - ps->mesh[k]) * j / 10.0),
+                     j == 0 || j == 10, &w);
+    const tldr_refine_record *rr = &rep->refine;
+    for (int i = 0; i <= rr->npasses; i++)
+        tap_diag("%s: mesh %d: %d intervals, worst between points %.3e, %d iterations, objective %.9f", what, i,
+                 rr->intervals[i], rr->worst[i], rr->iterations[i], rr->objective[i]);
     tap_diag("%s: worst relative violation between points: states/controls %.2e (%s), outputs %.2e (%s); at points "
              "%.2e (%s)", what, w.between, w.what_between, w.between_out, w.what_out, w.at_points, w.what_points);
     tap_ok(w.at_points <= 1e-6, "%s: constraints hold at the collocation points (worst %.2e of scale)", what, w.at_points);
-    tap_ok(w.between <= 1e-2, "%s: state/control bounds within 1e-2 of scale at 10x resolution (worst %.2e)", what,
+    tap_ok(w.between <= 1e-6, "%s: state/control bounds hold between the points (worst %.2e of scale)", what,
            w.between);
-    tap_ok(w.between_out <= 5e-2, "%s: path constraints within 5e-2 of scale at 10x resolution (worst %.2e)", what,
+    tap_ok(w.between_out <= 1e-4, "%s: path constraints within 1e-4 of scale at 10x resolution (worst %.2e)", what,
            w.between_out);
+    tap_ok(fabs(rr->worst[rr->npasses] - fmax(w.between, w.between_out)) <= 1e-6 + 0.05 * rr->worst[rr->npasses],
+           "%s: the report's worst between points (%.3e) agrees with this resampling", what, rr->worst[rr->npasses]);
 }
 
 int main(int argc, char **argv)
 {
     if (argc > 1) method = argv[1];
     if (argc > 2) reg = atof(argv[2]);
+    if (argc > 3) passes = atoi(argv[3]);
     tldr_problem p;
     tldr_solve_report rep;
     /* contact-implicit roll */

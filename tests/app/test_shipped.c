@@ -11,7 +11,7 @@
 #include "app/solve.h"
 #include "tap.h"
 
-static const char *const shipped[] = {"roll", "roll-effort", "leverage", "paper-push", "rod-roll", "obstacle"};
+static const char *const shipped[] = {"roll-ideal", "roll-effort", "leverage", "paper-push", "roll", "obstacle"};
 
 static char *slurp(const char *path)
 {

@@ -48,14 +48,14 @@ int main(int argc, char **argv)
     for (int m = 0; m < 2; m++) {
         int it = 0;
         double secs = 0;
-        double t100 = solve_file("roll.yaml", 100, m, &it, &secs);
-        tap_diag("roll.yaml %s N=100: t_f = %.9f s (err %.2e), %d iterations, %.3f s", mname[m], t100,
+        double t100 = solve_file("roll-ideal.yaml", 100, m, &it, &secs);
+        tap_diag("roll-ideal.yaml %s N=100: t_f = %.9f s (err %.2e), %d iterations, %.3f s", mname[m], t100,
                  fabs(t100 - tstar) / tstar, it, secs);
         tap_close(t100, tstar, 1e-2, "min-time %s N=100 within 1%%", mname[m]);
         double prev = INFINITY;
         int shrinking = 1;
         for (int N = 10; N <= 80; N *= 2) {
-            double t = solve_file("roll.yaml", N, m, &it, &secs);
+            double t = solve_file("roll-ideal.yaml", N, m, &it, &secs);
             double e = fabs(t - tstar);
             tap_diag("  min-time %s N=%d: t_f = %.9f, err %.3e, %d iterations", mname[m], N, t, e, it);
             if (!(e <= 1.01 * prev || e < 1e-7 * tstar)) shrinking = 0; /* below 1e-7: at the solver tolerance */

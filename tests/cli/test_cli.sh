@@ -39,14 +39,14 @@ grep -q "bad.yaml:4:[0-9]*: .*mass" "$tmp/stderr"; ok $? "message is FILE:LINE:C
 "$exe" solve "$tmp/does-not-exist.yaml" >/dev/null 2>&1; rc=$?; ok $(( rc != 3 )) "missing file exits 3 (got $rc)"
 
 # check prints the defaulted problem, which loads back.
-"$exe" check "$root/problems/roll.yaml" >"$tmp/checked.yaml" 2>"$tmp/stderr"; rc=$?
-ok $(( rc != 0 )) "check problems/roll.yaml exits 0 (got $rc)"
+"$exe" check "$root/problems/roll-ideal.yaml" >"$tmp/checked.yaml" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "check problems/roll-ideal.yaml exits 0 (got $rc)"
 grep -q "gravity" "$tmp/checked.yaml"; ok $? "check prints defaulted keys"
 "$exe" check "$tmp/checked.yaml" >/dev/null 2>&1; ok $? "check's output is itself a valid problem file"
 
 # A good solve writes both files atomically (no temporaries left).
-"$exe" solve "$root/problems/roll.yaml" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
-ok $(( rc != 0 )) "solve problems/roll.yaml exits 0 (got $rc; $(msg "$tmp/stderr"))"
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "solve problems/roll-ideal.yaml exits 0 (got $rc; $(msg "$tmp/stderr"))"
 [ -s "$tmp/out/schedule.csv" ] && [ -s "$tmp/out/summary.json" ]; ok $? "schedule.csv and summary.json written"
 grep -q "</svg>" "$tmp/out/schedule.svg"; ok $? "schedule.svg written and complete"
 head -1 "$tmp/out/schedule.csv" | grep -q "^t \[s\],phase,x \[m\],v \[m/s\],F \[N\]"; ok $? "CSV header has units"
@@ -58,23 +58,23 @@ done
 rows=$(( $(wc -l <"$tmp/out/schedule.csv") - 1 )); ok $(( rows != 101 )) "101 schedule rows for N = 100 trapezoid (got $rows)"
 
 # A solve that cannot converge (max_iter 1) exits 1 and writes nothing.
-sed 's/^transcription:/solver:\n  max_iter: 1\ntranscription:/' "$root/problems/roll.yaml" >"$tmp/short.yaml"
+sed 's/^transcription:/solver:\n  max_iter: 1\ntranscription:/' "$root/problems/roll-ideal.yaml" >"$tmp/short.yaml"
 "$exe" solve "$tmp/short.yaml" -o "$tmp/out-short" >/dev/null 2>"$tmp/stderr"; rc=$?
 ok $(( rc != 1 )) "iteration limit exits 1 (got $rc; $(msg "$tmp/stderr"))"
 [ ! -e "$tmp/out-short" ]; ok $? "a failed solve writes nothing"
 
 # An ipopt.opt in the working directory must not change results.
 mkdir "$tmp/cwd" && printf 'max_iter 0\ntol 1e-1\n' >"$tmp/cwd/ipopt.opt"
-(cd "$tmp/cwd" && "$exe" solve "$root/problems/roll.yaml" -o "$tmp/out-opt" >/dev/null 2>&1); rc=$?
+(cd "$tmp/cwd" && "$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/out-opt" >/dev/null 2>&1); rc=$?
 ok $(( rc != 0 )) "an ipopt.opt in the cwd is ignored (exit $rc)"
-a=$(grep '"objective"' "$tmp/out/summary.json"); b=$(grep '"objective"' "$tmp/out-opt/summary.json" 2>/dev/null)
+a=$(grep '^  "objective":' "$tmp/out/summary.json"); b=$(grep '^  "objective":' "$tmp/out-opt/summary.json" 2>/dev/null)
 [ "$a" = "$b" ]; ok $? "same objective with and without ipopt.opt ($a / $b)"
 
 # The limited-memory Hessian stays selectable and reaches the same optimum; --progress prints iteration lines.
-sed 's/^transcription:/solver:\n  hessian: limited-memory\ntranscription:/' "$root/problems/roll.yaml" >"$tmp/lbfgs.yaml"
+sed 's/^transcription:/solver:\n  hessian: limited-memory\ntranscription:/' "$root/problems/roll-ideal.yaml" >"$tmp/lbfgs.yaml"
 "$exe" solve "$tmp/lbfgs.yaml" -o "$tmp/out-lbfgs" --progress >/dev/null 2>"$tmp/progress"; rc=$?
 ok $(( rc != 0 )) "solver.hessian: limited-memory solves roll.yaml (exit $rc)"
-c=$(grep '"objective"' "$tmp/out-lbfgs/summary.json" 2>/dev/null | tr -dc '0-9.')
+c=$(grep '^  "objective":' "$tmp/out-lbfgs/summary.json" 2>/dev/null | tr -dc '0-9.')
 awk -v c="$c" 'BEGIN { exit !(c > 3.7419 && c < 3.7422) }'; ok $? "limited-memory optimum matches the exact-Hessian one (3.74203 s; got $c)"
 grep -q "^iter .*objective .*inf_pr .*inf_du" "$tmp/progress"; ok $? "--progress prints one line per iteration on stderr"
 

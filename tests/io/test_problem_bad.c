@@ -48,6 +48,9 @@ static const bad_case cases[] = {
     {"effort_no_horizon.yaml", 10, 12, "objective min_effort needs horizon"},
     {"intervals_zero.yaml", 12, 14, "transcription.intervals must be an integer in 1..100000 (got 0)"},
     {"intervals_huge.yaml", 11, 14, "transcription.intervals must be an integer in 1..100000 (got 100001)"},
+    {"refine_tol_one.yaml", 12, 15, "transcription.refine_tol must be in [0, 1) (a fraction of each constraint's "
+                                    "scale; 0 = off), got 1.5"},
+    {"refine_passes_many.yaml", 12, 18, "transcription.refine_passes must be an integer in 0..20 (got 21)"},
     {"intervals_octal.yaml", 11, 14, "transcription.intervals must be written without leading zeros (got 0100"},
     {"tol_zero.yaml", 11, 8, "solver.tol must be > 0 (got 0)"},
     {"print_level.yaml", 11, 16, "solver.print_level must be an integer in 0..12 (got 13)"},
@@ -83,6 +86,21 @@ static const bad_case cases[] = {
     {"top_list.yaml", 1, 1, "the top level must be a mapping"},
     {"alias.yaml", 7, 9, "YAML aliases (*name) are not supported"},
     {"tag.yaml", 4, 9, "YAML tags (!!float) are not supported"},
+    /* contact.sequencing / schedule / warm_start (scheduled contact mode) */
+    {"sequencing_typo.yaml", 10, 15, "unknown contact.sequencing \"schedule\" (did you mean \"scheduled\"?); "
+                                     "accepted: implicit, scheduled"},
+    {"warm_typo.yaml", 10, 15, "unknown contact.warm_start \"schedule\" (did you mean \"scheduled\"?)"},
+    {"schedule_index.yaml", 11, 17, "contact.schedule[1] = 10 is not a rod: robot.rods.count is 10 (indices 0..9)"},
+    {"schedule_item.yaml", 11, 17, "contact.schedule[1] must be a rod index or none (got left)"},
+    {"schedule_empty.yaml", 11, 13, "contact.schedule is an empty list"},
+    {"schedule_repeat.yaml", 11, 17, "contact.schedule[1] repeats the entry before it"},
+    {"schedule_unused.yaml", 10, 3, "contact.schedule is used only with contact.sequencing scheduled or "
+                                    "contact.warm_start scheduled"},
+    {"warm_with_scheduled.yaml", 11, 15, "contact.warm_start scheduled is for contact.sequencing implicit"},
+    {"schedule_leverage.yaml", 11, 15, "contact.sequencing scheduled needs pushing rods; task.leverage_only"},
+    {"schedule_climb.yaml", 10, 15, "contact.sequencing scheduled is for task roll"},
+    {"schedule_paper.yaml", 10, 23, "contact.warm_start scheduled needs the rods of model consistent (got model "
+                                    "paper)"},
 };
 
 static void check_bad_file(const char *dir, const bad_case *c)

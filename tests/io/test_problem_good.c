@@ -28,6 +28,9 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (a->horizon_given != b->horizon_given) return "horizon_given";
     if (a->transcription.method != b->transcription.method) return "transcription.method";
     if (a->transcription.intervals != b->transcription.intervals) return "transcription.intervals";
+    if (a->transcription.refine_tol != b->transcription.refine_tol) return "transcription.refine_tol";
+    if (a->jerk_regularization != b->jerk_regularization) return "jerk_regularization";
+    if (a->transcription.refine_passes != b->transcription.refine_passes) return "transcription.refine_passes";
     if (!same_double(a->solver.tol, b->solver.tol)) return "solver.tol";
     if (a->solver.max_iter != b->solver.max_iter) return "solver.max_iter";
     if (a->solver.print_level != b->solver.print_level) return "solver.print_level";
@@ -58,6 +61,14 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (!same_double(a->regularization, b->regularization)) return "regularization";
     if (!same_double(a->contact.eps_start, b->contact.eps_start)) return "contact.eps_start";
     if (!same_double(a->contact.eps_final, b->contact.eps_final)) return "contact.eps_final";
+    if (a->contact.sequencing != b->contact.sequencing) return "contact.sequencing";
+    if (a->contact.warm_start != b->contact.warm_start) return "contact.warm_start";
+    if (a->contact.schedule_given != b->contact.schedule_given) return "contact.schedule_given";
+    if (a->contact.schedule_given) {
+        if (a->contact.schedule_len != b->contact.schedule_len) return "contact.schedule_len";
+        for (int i = 0; i < a->contact.schedule_len; i++)
+            if (a->contact.schedule[i] != b->contact.schedule[i]) return "contact.schedule";
+    }
     return NULL;
 }
 
@@ -171,16 +182,42 @@ static void check_full(const char *data)
     check_round_trip("full", &p);
 }
 
+/* contact.sequencing / schedule / warm_start: values, defaults and the round trip. */
+static void check_scheduled(const char *data)
+{
+    tldr_problem p;
+    if (!load(data, "good/scheduled.yaml", &p)) return;
+    tap_ok(p.contact.sequencing == TLDR_SEQ_SCHEDULED && p.contact.warm_start == TLDR_WARM_NONE,
+           "contact.sequencing scheduled, warm_start defaults to none");
+    tap_ok(p.contact.schedule_given && p.contact.schedule_len == 3 && p.contact.schedule[0] == TLDR_SCHEDULE_NONE &&
+               p.contact.schedule[1] == 0 && p.contact.schedule[2] == 9,
+           "contact.schedule [none, 0, 9]");
+    check_round_trip("scheduled", &p);
+    tldr_error err = {0};
+    const char *warm = "robot: {radius: 0.4, mass: 25, rods: {stroke: 0.1, max_force: 50}}\n"
+                       "task: {type: roll, target_roll: 0.5}\ncontact: {warm_start: scheduled, schedule: auto}\n";
+    tldr_status st = tldr_problem_parse_string(warm, "warm", &p, &err);
+    tap_ok(st == TLDR_OK && p.contact.sequencing == TLDR_SEQ_IMPLICIT && p.contact.warm_start == TLDR_WARM_SCHEDULED &&
+               !p.contact.schedule_given,
+           "implicit (default) with warm_start scheduled, schedule auto = derived %s", err.msg);
+    if (st == TLDR_OK) check_round_trip("warm start", &p);
+    st = tldr_problem_parse_string("robot: {radius: 0.4, mass: 25, rods: {stroke: 0.1, max_force: 50}}\n"
+                                   "task: {type: roll, target_roll: 0.5}\n", "plain", &p, &err);
+    tap_ok(st == TLDR_OK && p.contact.sequencing == TLDR_SEQ_IMPLICIT && p.contact.warm_start == TLDR_WARM_NONE &&
+               !p.contact.schedule_given,
+           "contact defaults: implicit, no warm start, schedule derived");
+}
+
 static void check_shipped(const char *problems)
 {
     tldr_problem p;
-    if (load(problems, "roll.yaml", &p)) {
-        tap_ok(strcmp(p.name, "roll") == 0 && p.robot.radius_m == 0.4 && p.robot.mass_kg == 25.0 &&
+    if (load(problems, "roll-ideal.yaml", &p)) {
+        tap_ok(strcmp(p.name, "roll-ideal") == 0 && p.robot.radius_m == 0.4 && p.robot.mass_kg == 25.0 &&
                    p.robot.inertia_kgm2 == 1.6 && p.world.gravity_mps2 == 9.81 && p.task.distance_m == 1.0 &&
                    p.limits.max_force_N == 10.0 && p.objective == TLDR_OBJ_MIN_TIME && p.horizon_s == 4.0 &&
                    p.horizon_given && p.transcription.intervals == 100,
-               "problems/roll.yaml has the documented values");
-        check_round_trip("roll.yaml", &p);
+               "problems/roll-ideal.yaml has the documented values");
+        check_round_trip("roll-ideal.yaml", &p);
     }
     if (load(problems, "roll-effort.yaml", &p)) {
         tap_ok(strcmp(p.name, "roll-effort") == 0 && p.objective == TLDR_OBJ_MIN_EFFORT && p.horizon_s == 4.0 &&
@@ -249,6 +286,7 @@ int main(int argc, char **argv)
     check_defaults_and_names();
     check_minimal(argv[1]);
     check_full(argv[1]);
+    check_scheduled(argv[1]);
     check_shipped(argv[2]);
     check_awkward_numbers();
     return tap_done();

@@ -1,4 +1,4 @@
-/* Robustness: every prefix of problems/roll.yaml, and the file with each byte replaced by characters that matter
+/* Robustness: every prefix of problems/roll-ideal.yaml, and the file with each byte replaced by characters that matter
  * to YAML, must either load or fail with TLDR_ERR_INPUT and a well-formed "FILE:LINE:COL: " message whose
  * position lies inside the text. Under ASan this also checks that no error path leaks or reads out of bounds.
  * Usage: test_problem_robust PROBLEMS_DIR */
@@ -47,7 +47,7 @@ int main(int argc, char **argv)
         return tap_done();
     }
     char path[1024];
-    snprintf(path, sizeof path, "%s/roll.yaml", argv[1]);
+    snprintf(path, sizeof path, "%s/roll-ideal.yaml", argv[1]);
     FILE *f = fopen(path, "rb");
     if (!tap_ok(f != NULL, "open %s", path)) return tap_done();
     char text[8192];

@@ -119,6 +119,7 @@ static void run(tldr_transcription tr)
     a->lag_quad[2] = 1.3;                    /* u^2 */
     a->lag_lin[3] = 0.4; a->lag_quad[3] = 0.8; /* output a v, linear and quadratic */
     a->lag_lin[1] = -0.2;                    /* state v, linear */
+    a->rate_quad[0] = 0.3;                   /* control-rate penalty on u (couples consecutive points) */
     a->c_lo[0] = -5; a->c_hi[0] = 5;         /* path row on a v */
     a->x_lo[1] = -3; a->x_hi[1] = 3;         /* bounded state: trapezoid adds midpoint-interpolant rows */
     b->lag_quad[3] = 2.0;
@@ -142,12 +143,18 @@ static void run(tldr_transcription tr)
     tldr_ocp_add_phase(o2, &br, 5, &c, &err);
     c->duration_lo_s = 0; c->duration_hi_s = 5; c->mayer_duration = 1;
     c->lag_quad[3] = 0.3;
+    c->rate_quad[0] = 0.2;
     (void)p2;
+    /* non-uniform meshes (what mesh refinement produces) on phase a and the brachistochrone; phase b stays uniform */
+    const double mesh_a[] = {0, 0.1, 0.45, 0.6, 1}, mesh_c[] = {0, 0.3, 0.35, 0.5, 0.8, 1};
+    tap_ok(tldr_ocp_set_mesh(o, 0, 4, mesh_a, &err) == TLDR_OK && tldr_ocp_set_mesh(o2, 0, 5, mesh_c, &err) == TLDR_OK,
+           "%s: non-uniform meshes set (%s)", name, err.msg);
     tap_ok(tldr_ocp_build(o, &err) == TLDR_OK && tldr_ocp_build(o2, &err) == TLDR_OK && tldr_ocp_build(o3, &err) == TLDR_OK,
            "%s: build (%s)", name, err.msg);
     tldr_nlp nlp;
     const tldr_ocp *which[3] = {o, o2, o3};
-    const char *what[3] = {"two linked double-integrator phases", "brachistochrone", "two phases with a jump map"};
+    const char *what[3] = {"two linked double-integrator phases (one on a non-uniform mesh)",
+                           "brachistochrone (non-uniform mesh)", "two phases with a jump map"};
     for (int w = 0; w < 3; w++) {
         tldr_ocp_nlp((tldr_ocp *)which[w], &nlp, &err);
         check worst = {0, 0, 0, 0};

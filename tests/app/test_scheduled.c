@@ -1,0 +1,323 @@
+/* Scheduled (fixed-order) contact mode for rod rolls, and its use as a warm start of the contact-implicit solve.
+ * The robot of tests/app/test_rod_tasks.c (10 rods, 0.1 m stroke, 50 N, Earth), a 0.5 rad min-time roll to rest.
+ * - the derived schedule is what the geometry says (cases worked by hand below, no solve);
+ * - scheduled solves (derived and explicit schedules): converged, target reached at rest, only the scheduled rod
+ *   pushes in each phase and its gap is 0 there, every bound holds at the collocation points;
+ * - the contact-implicit optimum is no worse than the scheduled one (it may choose any order, so it can only do
+ *   better, up to the complementarity relaxation eps_final and the different meshes);
+ * - implicit warm-started from the scheduled solution: converges, iterations with and without (tap_diag), objective
+ *   no worse than the cold one by more than 1e-3 relative. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "app/solve_scheduled.h"
+#include "model/consistent.h"
+#include "tap.h"
+
+/* refine_tol 0: the scheduled solve has no mesh refinement, so the implicit one is compared on the same mesh */
+static const char *yaml =
+    "name: t\n"
+    "robot:\n"
+    "  radius: 0.4\n"
+    "  mass: 25.0\n"
+    "  rods: {count: 10, stroke: 0.1, max_speed: 0.1, max_force: 50.0, moving_mass: 0.1}\n"
+    "task:\n"
+    "  type: roll\n"
+    "  target_roll: 0.5\n"
+    "horizon: %s\n"
+    "objective: %s\n"
+    "regularization: 1e-4\n"
+    "transcription: {method: trapezoid, intervals: %d, refine_tol: 0}\n"
+    "contact: {sequencing: %s, schedule: %s, warm_start: %s}\n";
+
+static const char *objective = "min_time", *horizon = "60";
+
+static int parse(tldr_problem *p, int N, const char *seq, const char *schedule, const char *warm)
+{
+    char text[1024];
+    snprintf(text, sizeof text, yaml, horizon, objective, N, seq, schedule, warm);
+    tldr_error err = {0};
+    if (tldr_problem_parse_string(text, "sched-test", p, &err) == TLDR_OK) return 1;
+    tap_diag("parse: %s", err.msg);
+    return 0;
+}
+
+static double wall(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Derived schedules worked by hand. Rod i is straight down (zeta_i = 0) at theta = -(phase + 2 pi i/K) mod 2 pi and
+ * can push for zeta_i in (0, zeta_max), zeta_max = acos(0.4/0.5) = 0.6435 rad. K = 10, phase 0: rod 1 is down at
+ * theta = -0.6283 (so at the start zeta_1 = 0.6283 < zeta_max: in its window, within reach), rod 0 at 0, rod 9 at
+ * 0.6283, rod 8 at 1.2566.
+ *   target 0.5: rods 1, 0; rod 1 must extend first (coast); brake rod 9 (0.6283 - 0.5 = 0.128 < zeta_max):
+ *                                                                                       [none, 1, 0, 9]
+ *   target 1.0: rods 1, 0, 9 (0.628 < 1); brake rod 8 (1.2566 - 1 = 0.257):              [none, 1, 0, 9, 8]
+ *   target 1.0, end_at_rest false: no brake:                                             [none, 1, 0, 9]
+ *   phase 0.1, target 1.0: rod 0 down at -0.1 (in reach), rod 1 at -0.7283 (zeta_1(0) = 0.728 > zeta_max: out of
+ *   reach), rod 9 at 0.5283, brake rod 8 at 1.1566 (0.157):                               [none, 0, 9, 8]
+ *   K = 9 (2 pi/9 = 0.698 > zeta_max), target 0.5: rod 1 out of reach at the start, rod 0 straight down (no coast),
+ *   brake rod 8 at 0.698 (0.198):                                                         [0, 8] */
+static void check_derived(void)
+{
+    static const struct { const char *extra; int n, want[5]; } cases[] = {
+        {"task: {type: roll, target_roll: 0.5}", 4, {TLDR_SCHEDULE_NONE, 1, 0, 9}},
+        {"task: {type: roll, target_roll: 1.0}", 5, {TLDR_SCHEDULE_NONE, 1, 0, 9, 8}},
+        {"task: {type: roll, target_roll: 1.0, end_at_rest: false}", 4, {TLDR_SCHEDULE_NONE, 1, 0, 9}},
+        {"task: {type: roll, target_roll: 1.0}\nrobot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, "
+         "max_force: 50, phase: 0.1}}", 4, {TLDR_SCHEDULE_NONE, 0, 9, 8}},
+        {"task: {type: roll, target_roll: 0.5}\nrobot: {radius: 0.4, mass: 25, rods: {count: 9, stroke: 0.1, "
+         "max_force: 50}}", 2, {0, 8}},
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        char text[512];
+        const char *robot = strstr(cases[c].extra, "robot:") ? "" : "robot: {radius: 0.4, mass: 25, rods: {count: 10, "
+                                                                     "stroke: 0.1, max_force: 50}}\n";
+        snprintf(text, sizeof text, "%s%s\ncontact: {sequencing: scheduled}\n", robot, cases[c].extra);
+        tldr_problem p;
+        tldr_error err = {0};
+        int e[TLDR_MAX_SCHEDULE], n = 0, same = 0;
+        if (tldr_problem_parse_string(text, "derive", &p, &err) == TLDR_OK &&
+            tldr_schedule_derive(&p, e, &n, &err) == TLDR_OK) {
+            same = n == cases[c].n;
+            for (int j = 0; same && j < n; j++) same = e[j] == cases[c].want[j];
+        }
+        char got[128] = "";
+        for (int j = 0, o = 0; j < n && o < 100; j++) o += snprintf(got + o, sizeof got - (size_t)o, "%d ", e[j]);
+        tap_ok(same, "derived schedule case %zu: got [%s] (-1 = none) %s", c, got, err.msg);
+    }
+}
+
+/* Worst violation (relative to the quantity's scale) of every finite bound at every collocation point, per phase's
+ * own bounds; and the scheduled-contact pattern: non-pushers exactly lambda = 0, pusher gap 0. */
+typedef struct sched_check {
+    double worst_bound;  /* relative */
+    char what[96];
+    double lam_other;    /* largest lambda of a rod not scheduled in that phase [N] */
+    double gap_pusher;   /* largest |gap| of the pusher [m] */
+    double lam_pusher;   /* largest lambda of any pusher [N] */
+} sched_check;
+
+static void note(sched_check *c, double viol, double scale, const char *name, int phase, int q)
+{
+    if (viol / scale > c->worst_bound) {
+        c->worst_bound = viol / scale;
+        snprintf(c->what, sizeof c->what, "%s in phase %d point %d", name, phase, q);
+    }
+}
+
+static void check_solution(const tldr_solve_report *rep, const tldr_scheduled_report *sr, sched_check *c)
+{
+    memset(c, 0, sizeof *c);
+    const tldr_model *m = &rep->model;
+    const tldr_consistent_params *cp = &rep->rods;
+    const int K = cp->K;
+    const double Mg = cp->M * cp->g;
+    for (int j = 0; j < rep->solution.nphases; j++) {
+        const tldr_phase_solution *ps = &rep->solution.phases[j];
+        tldr_phase *ph = tldr_ocp_phase(rep->ocp, j);
+        const int s = sr->entry[j];
+        for (int q = 0; q < ps->npoints; q++) {
+            const double *x = ps->x + (size_t)q * ps->nx, *u = ps->u + (size_t)q * ps->nu, *y = ps->c + (size_t)q * ps->nc;
+            for (int i = 0; i < m->nx; i++) {
+                double sc = i < 2 ? 1.0 : (i < 2 + K ? cp->l_max : cp->v_max);
+                note(c, fmax(ph->x_lo[i] - x[i], x[i] - ph->x_hi[i]), sc, m->ops->var_info(m, TLDR_VAR_STATE, i).name, j, q);
+            }
+            for (int i = 0; i < m->nu; i++) {
+                double sc = i < K ? 1.0 : (i < 3 * K ? Mg : cp->g / cp->r); /* ldd [m/s^2], forces, theta_ddot */
+                note(c, fmax(ph->u_lo[i] - u[i], u[i] - ph->u_hi[i]), sc, m->ops->var_info(m, TLDR_VAR_CONTROL, i).name, j, q);
+            }
+            for (int o = 0; o < m->nc; o++) {
+                if (!isfinite(ph->c_lo[o]) && !isfinite(ph->c_hi[o])) continue;
+                const char *nm = m->ops->var_info(m, TLDR_VAR_OUTPUT, o).name;
+                double sc = strncmp(nm, "gap", 3) == 0 ? cp->r : strncmp(nm, "vt_", 3) == 0 ? cp->v_max
+                          : strncmp(nm, "F_", 2) == 0 ? cp->F_max : strncmp(nm, "eom", 3) == 0 ? Mg * cp->r : Mg;
+                note(c, fmax(ph->c_lo[o] - y[o], y[o] - ph->c_hi[o]), sc, nm, j, q);
+            }
+            for (int i = 0; i < K; i++) {
+                const double lam = u[tldr_consistent_iu_lambda(K, i)];
+                if (i == s) {
+                    char nm[16];
+                    snprintf(nm, sizeof nm, "gap_%d", i);
+                    c->gap_pusher = fmax(c->gap_pusher, fabs(y[tldr_model_find(m, TLDR_VAR_OUTPUT, nm)]));
+                    c->lam_pusher = fmax(c->lam_pusher, lam);
+                } else {
+                    c->lam_other = fmax(c->lam_other, fabs(lam));
+                }
+            }
+        }
+    }
+}
+
+/* Which rods pushed when: per phase, its pusher, duration, peak lambda and when that phase ran. */
+static void diag_phases(const char *label, const tldr_solve_report *rep, const tldr_scheduled_report *sr)
+{
+    const int K = rep->rods.K;
+    for (int j = 0; j < rep->solution.nphases; j++) {
+        const tldr_phase_solution *ps = &rep->solution.phases[j];
+        double peak = 0, th0 = ps->x[0], th1 = ps->x[(size_t)(ps->npoints - 1) * ps->nx];
+        for (int q = 0; q < ps->npoints && sr->entry[j] >= 0; q++)
+            peak = fmax(peak, ps->u[(size_t)q * ps->nu + tldr_consistent_iu_lambda(K, sr->entry[j])]);
+        tap_diag("%s: phase %d rod %2d  t = [%.4f, %.4f] s  theta = [%.4f, %.4f] rad  peak lambda %.2f N", label, j,
+                 sr->entry[j], ps->t0_s, ps->t0_s + ps->duration_s, th0, th1, peak);
+    }
+}
+
+static int solve_scheduled(const char *label, const char *schedule, int N, tldr_solve_report *rep,
+                           tldr_scheduled_report *sr)
+{
+    tldr_problem p;
+    if (!parse(&p, N, "scheduled", schedule, "none")) return 0;
+    tldr_error err = {0};
+    double t0 = wall();
+    tldr_status st = tldr_app_solve_scheduled_report(&p, NULL, rep, sr, &err);
+    double dt = wall() - t0;
+    if (!tap_ok(st == TLDR_OK && rep->solved, "%s: solved (%d phases, %d iterations, %.2f s wall)", label,
+                sr->nentries, sr->iterations, dt))
+        tap_diag("%s", err.msg);
+    if (st != TLDR_OK) return 0;
+    const tldr_solution *s = &rep->solution;
+    const tldr_phase_solution *last = &s->phases[s->nphases - 1];
+    const double *xf = last->x + (size_t)(last->npoints - 1) * last->nx;
+    tap_ok(s->nphases == sr->nentries, "%s: one phase per schedule entry (%d)", label, s->nphases);
+    tap_close(xf[0], 0.5, 1e-8, "%s: reaches the target roll", label);
+    tap_ok(fabs(xf[1]) < 1e-8, "%s: ends at rest (theta_dot %.2e)", label, xf[1]);
+    sched_check c;
+    check_solution(rep, sr, &c);
+    tap_ok(c.worst_bound <= 1e-6, "%s: every bound holds at the points (worst %.2e of scale: %s)", label,
+           c.worst_bound, c.what);
+    tap_ok(c.lam_other == 0.0, "%s: only the scheduled rod has lambda > 0 in each phase (others: %.3g N)", label,
+           c.lam_other);
+    tap_ok(c.gap_pusher <= 1e-8, "%s: the scheduled rod's gap is 0 in its phase (worst %.2e m)", label, c.gap_pusher);
+    tap_ok(c.lam_pusher > 1.0, "%s: the scheduled rods did push (peak %.2f N)", label, c.lam_pusher);
+    tap_diag("%s: objective %.9f, final time %.6f s, %d iterations, %.2f s Ipopt", label, s->objective,
+             s->final_time_s, sr->iterations, sr->solve_seconds);
+    diag_phases(label, rep, sr);
+    return 1;
+}
+
+int main(void)
+{
+    const int N = 20;
+    check_derived();
+
+    tldr_solve_report rep;
+    tldr_scheduled_report sr;
+    double obj_auto = NAN, obj_09 = NAN, obj_coast = NAN;
+    int it_sched = 0;
+    if (solve_scheduled("scheduled auto", "auto", N, &rep, &sr)) {
+        tap_ok(sr.derived && sr.nentries == 4 && sr.entry[0] == TLDR_SCHEDULE_NONE && sr.entry[1] == 1 &&
+                   sr.entry[2] == 0 && sr.entry[3] == 9,
+               "the solve used the derived schedule [none, 1, 0, 9]");
+        obj_auto = rep.solution.objective;
+    }
+    tldr_solve_report_free(&rep);
+    /* without the early push of rod 1 (already in its window at the start), braking with rod 9 in front */
+    if (solve_scheduled("scheduled [0, 9]", "[0, 9]", N, &rep, &sr)) obj_09 = rep.solution.objective;
+    tldr_solve_report_free(&rep);
+    /* the same, braking by leverage only (a coast) */
+    if (solve_scheduled("scheduled [0, none]", "[0, none]", N, &rep, &sr)) obj_coast = rep.solution.objective;
+    tldr_solve_report_free(&rep);
+    tap_ok(obj_auto < obj_09 && obj_09 < obj_coast, "rod 1's early push and a braking rod both pay: %.4f < %.4f < "
+           "%.4f s", obj_auto, obj_09, obj_coast);
+
+    /* contact-implicit, cold (full homotopy) and warm-started from the derived schedule's solution */
+    tldr_problem p;
+    tldr_error err = {0};
+    double obj_cold = NAN, obj_warm = NAN;
+    int it_cold = 0, it_warm = 0;
+    if (parse(&p, N, "implicit", "auto", "none")) {
+        double t0 = wall();
+        tldr_status st = tldr_app_solve(&p, NULL, &rep, &err);
+        tap_ok(st == TLDR_OK, "implicit cold: solved (%d iterations over %d homotopy steps, %.2f s wall) %s",
+               rep.solver.iterations, rep.nsteps, wall() - t0, st == TLDR_OK ? "" : err.msg);
+        if (st == TLDR_OK) obj_cold = rep.solution.objective, it_cold = rep.solver.iterations;
+        tldr_solve_report_free(&rep);
+    }
+    if (parse(&p, N, "implicit", "auto", "scheduled")) {
+        double t0 = wall();
+        tldr_status st = tldr_app_solve_scheduled_report(&p, NULL, &rep, &sr, &err);
+        tap_ok(st == TLDR_OK && sr.warm_started && rep.nsteps == 1,
+               "implicit warm: one solve at eps_final from the scheduled solution (%d + %d iterations, %.2f s wall) "
+               "%s %s", sr.iterations, rep.solver.iterations, wall() - t0, st == TLDR_OK ? "" : err.msg, sr.note);
+        if (st == TLDR_OK) obj_warm = rep.solution.objective, it_warm = rep.solver.iterations, it_sched = sr.iterations;
+        tldr_solve_report_free(&rep);
+    }
+    tap_diag("objectives [s]: scheduled auto %.9f, [0, 9] %.9f, [0, none] %.9f; implicit cold %.9f (%d iterations), "
+             "implicit warm %.9f (%d iterations + %d scheduled)", obj_auto, obj_09, obj_coast, obj_cold, it_cold,
+             obj_warm, it_warm, it_sched);
+    /* The implicit mode may push with several rods at once (measured: rods 0 and 1 together at t = 1.06 s), which
+     * no schedule allows, so its optimum is the better one here. */
+    tap_ok(obj_cold <= obj_auto * (1 + 1e-3), "implicit cold %.6f <= scheduled %.6f (+1e-3 rel)", obj_cold, obj_auto);
+    tap_ok(obj_warm <= obj_auto * (1 + 1e-3), "implicit warm %.6f <= scheduled %.6f (+1e-3 rel)", obj_warm, obj_auto);
+    /* Both are local optima of a nonconvex problem, and which one the cold homotopy finds moves with small changes
+     * of the solver path: measured at N = 20, cold 2.656939 before a change of the homotopy's first step and
+     * 2.669642 after it, while the warm start gave 2.669642 both times (+4.8e-3, then 0 relative). At 1.0 rad the
+     * warm start found 3.476837 against the cold 3.628627 (-4.2 %). The test pins the spread seen, 1e-2. */
+    tap_ok(obj_warm <= obj_cold * (1 + 1e-2), "implicit warm %.6f within 1e-2 rel of cold %.6f (%+.2e)", obj_warm,
+           obj_cold, obj_warm / obj_cold - 1);
+
+    /* min_effort at a fixed 4 s: the scheduled durations are free but sum to the horizon (the clock state) */
+    objective = "min_effort";
+    horizon = "4.0";
+    const int Ne = 12;
+    double e_sched = NAN;
+    if (solve_scheduled("min_effort scheduled auto", "auto", Ne, &rep, &sr)) {
+        double sum = 0;
+        for (int j = 0; j < rep.solution.nphases; j++) sum += rep.solution.phases[j].duration_s;
+        tap_close(sum, 4.0, 1e-9, "min_effort scheduled: the %d durations sum to the horizon", rep.solution.nphases);
+        e_sched = rep.solution.objective;
+    }
+    tldr_solve_report_free(&rep);
+    double e_cold = NAN, e_warm = NAN;
+    int ie_cold = 0, ie_warm = 0;
+    if (parse(&p, Ne, "implicit", "auto", "none")) {
+        tldr_status st = tldr_app_solve(&p, NULL, &rep, &err);
+        tap_ok(st == TLDR_OK, "min_effort implicit cold: solved (%d iterations) %s", rep.solver.iterations,
+               st == TLDR_OK ? "" : err.msg);
+        if (st == TLDR_OK) e_cold = rep.solution.objective, ie_cold = rep.solver.iterations;
+        tldr_solve_report_free(&rep);
+    }
+    if (parse(&p, Ne, "implicit", "auto", "scheduled")) {
+        tldr_status st = tldr_app_solve_scheduled_report(&p, NULL, &rep, &sr, &err);
+        tap_ok(st == TLDR_OK && sr.warm_started, "min_effort implicit warm: solved from the scheduled solution (%d + %d "
+               "iterations) %s %s", sr.iterations, rep.solver.iterations, st == TLDR_OK ? "" : err.msg, sr.note);
+        if (st == TLDR_OK) e_warm = rep.solution.objective, ie_warm = rep.solver.iterations;
+        tldr_solve_report_free(&rep);
+    }
+    tap_diag("min_effort [N^2 s]: scheduled %.9f, implicit cold %.9f (%d iterations), warm %.9f (%d + %d scheduled)",
+             e_sched, e_cold, ie_cold, e_warm, ie_warm, sr.iterations);
+    tap_ok(e_cold <= e_sched * (1 + 1e-3), "min_effort: implicit %.6f <= scheduled %.6f", e_cold, e_sched);
+    tap_ok(e_warm <= e_cold * (1 + 1e-3), "min_effort: warm %.6f no worse than cold %.6f by more than 1e-3 rel (%+.2e)",
+           e_warm, e_cold, e_warm / e_cold - 1);
+    tap_ok(ie_warm + sr.iterations < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
+           "(%d + %d < %d)", sr.iterations, ie_warm, ie_cold);
+    /* through tldr_app_solve, the CLI's entry point: scheduled, then mesh refinement until every constraint holds
+     * within 1e-4 of its scale between the points (measured: 80 -> 99 intervals, 9.4e-5, objective 2.79799 ->
+     * 2.79768 s) */
+    {
+        const char *refined = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
+                              "task: {type: roll, target_roll: 0.5}\nhorizon: 60\n"
+                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 3}\n";
+        tldr_problem pr;
+        tldr_error e2 = {0};
+        int okp = tldr_problem_parse_string(refined, "refined", &pr, &e2) == TLDR_OK;
+        tldr_status st = okp ? tldr_app_solve(&pr, NULL, &rep, &e2) : TLDR_ERR_INPUT;
+        const tldr_refine_record *rr = &rep.refine;
+        tap_ok(st == TLDR_OK && rep.has_sched && rep.sched.derived && rr->npasses >= 1 && rr->final.worst <= 1e-4,
+               "scheduled + refinement: %d passes, %d -> %d intervals, worst between points %.2e of scale (%s)",
+               rr->npasses, rr->intervals[0], rr->intervals[rr->npasses], rr->final.worst,
+               st == TLDR_OK ? rr->final.what : e2.msg);
+        if (st == TLDR_OK)
+            tap_ok(fabs(rr->objective[rr->npasses] - rr->objective[0]) < 1e-2 * rr->objective[0],
+                   "the refined schedule's objective stays within 1%% (%.6f -> %.6f s)", rr->objective[0],
+                   rr->objective[rr->npasses]);
+        tldr_solve_report_free(&rep);
+    }
+    return tap_done();
+}

@@ -1,0 +1,12 @@
+name: t
+robot:
+  radius: 0.4
+  mass: 25
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10.0
+transcription:
+  method: trapezoid
+  refine_tol: 1.5

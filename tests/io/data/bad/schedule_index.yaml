@@ -1,0 +1,11 @@
+name: t
+robot:
+  radius: 0.4
+  mass: 25
+  rods: {stroke: 0.1, max_force: 50}
+task:
+  type: roll
+  target_roll: 0.5
+contact:
+  sequencing: scheduled
+  schedule: [0, 10]

@@ -1,0 +1,88 @@
+/* Step-clearance wrapper (src/model/step_clearance.h) around the implicit consistent model in modes R and E:
+ * exact derivatives vs finite differences at random points (tight masks), the values against the tip geometry
+ * computed here, and the sign convention: >= 0 exactly when the tip is outside the step (up to the corner rounding). */
+#include <math.h>
+#include <stdio.h>
+
+#include "fd_tally.h"
+#include "model/consistent_implicit.h"
+#include "model/step_clearance.h"
+#include "tap.h"
+
+static double urand(unsigned long long *s, double lo, double hi)
+{
+    *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * (double)(*s >> 11) / 9007199254740992.0;
+}
+
+int main(void)
+{
+    tldr_consistent_params p;
+    tldr_consistent_params_default(&p);
+    p.K = 5;
+    p.phase = 0.3;
+    p.h = 0.06;
+    p.x_e = 0.5;
+    p.x0 = 0.02;
+    const double delta = 1e-3;
+    unsigned long long s = 2026;
+    for (int mode = 0; mode < 2; mode++) {
+        const tldr_support_mode sm = mode ? TLDR_SUPPORT_EDGE : TLDR_SUPPORT_ROLL;
+        const char *name = mode ? "E" : "R";
+        tldr_model inner, m;
+        tldr_error err = {0};
+        if (tldr_consistent_implicit_create(&inner, &p, sm, &err) != TLDR_OK ||
+            tldr_step_clearance_create(&m, &inner, &p, sm, delta, &err) != TLDR_OK) {
+            tap_ok(0, "mode %s: create (%s)", name, err.msg);
+            continue;
+        }
+        tap_ok(m.nc == inner.nc + p.K && tldr_model_find(&m, TLDR_VAR_OUTPUT, "step_clear_3") == inner.nc + 3,
+               "mode %s: %d clearances appended after the inner outputs", name, p.K);
+        fd_tally t;
+        fd_tally_init(&t, &m);
+        double x[64] = {0}, u[64] = {0}, w[256], y[256];
+        double worst_val = 0;
+        int sign_ok = 1, checked = 0;
+        for (int trial = 0; trial < 200; trial++) {
+            x[0] = mode ? tldr_consistent_edge_theta(&p) + urand(&s, -0.2, 0.6) : urand(&s, -1, 2);
+            for (int i = 1; i < m.nx; i++) x[i] = urand(&s, -0.5, 0.5);
+            for (int i = 0; i < p.K; i++) x[tldr_consistent_ix_l(p.K, i)] = urand(&s, 0, 0.1);
+            for (int i = 0; i < m.nu; i++) u[i] = urand(&s, -5, 5);
+            for (int i = 0; i < tldr_model_ny(&m); i++) w[i] = urand(&s, -1, 1);
+            fd_tally_point(&t, &m, x, u, w, 1e-6);
+            m.ops->eval(&m, x, u, y, &err);
+            /* the tip from the geometry of consistent.h, independently */
+            double cx, cy;
+            if (mode) {
+                const double phi = tldr_consistent_edge_phi0(&p) - (x[0] - tldr_consistent_edge_theta(&p));
+                cx = p.x_e - p.r * sin(phi);
+                cy = p.h + p.r * cos(phi);
+            } else {
+                cx = p.x0 + p.r * x[0];
+                cy = p.r;
+            }
+            for (int i = 0; i < p.K; i++) {
+                const double z = x[0] + p.phase + 2 * 3.14159265358979323846 * i / p.K, rho = p.r + x[tldr_consistent_ix_l(p.K, i)];
+                const double tx = cx - rho * sin(z), ty = cy - rho * cos(z);
+                const double v = y[m.nx + inner.nc + i];
+                worst_val = fmax(worst_val, fabs(v - tldr_step_clearance_of(tx, ty, p.x_e, p.h, delta)));
+                const double outside = fmax(p.x_e - tx, ty - p.h); /* >= 0: outside the step block */
+                if (fabs(outside) > delta) {
+                    checked++;
+                    sign_ok &= (v >= 0) == (outside >= 0);
+                }
+                if (v >= 0) sign_ok &= outside >= -1e-15; /* clearance >= 0 always means outside */
+            }
+        }
+        tap_ok(t.fails == 0 && t.jmax < 1e-6, "mode %s: Jacobian vs FD, worst %.2e (200 points)", name, t.jmax);
+        tap_ok(t.hmax < 1e-6, "mode %s: Hessian vs FD, worst %.2e", name, t.hmax);
+        tap_ok(t.viol == 0, "mode %s: no nonzero outside the masks (%d)", name, t.viol);
+        tap_ok(worst_val < 1e-14, "mode %s: values match the tip geometry (worst %.1e m)", name, worst_val);
+        tap_ok(sign_ok && checked > 100, "mode %s: clearance >= 0 exactly when the tip is outside the step (%d tips "
+               "farther than delta from the boundary)", name, checked);
+        fd_tally_free(&t);
+        tldr_model_destroy(&m);
+        tldr_model_destroy(&inner);
+    }
+    return tap_done();
+}

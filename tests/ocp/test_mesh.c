@@ -1,0 +1,226 @@
+/* Non-uniform meshes and the pieces of mesh refinement (docs/ocp.md §2, §5b, §5d):
+ * - Hermite–Simpson reproduces the block move's J* = 12 exactly on a graded mesh too (its exact solution lies in
+ *   the interpolant's space on every interval, whatever its length); the trapezoid on the graded mesh converges;
+ * - the solution's point times follow the mesh, and the interpolant is continuous across interval boundaries;
+ * - tldr_ocp_guess_from puts the old interpolant's values on the new mesh's points (checked point by point);
+ * - re-solving on the same mesh from tldr_ocp_guess_from + tldr_ocp_duals_extract/_guess converges at once;
+ * - tldr_ocp_check_between agrees with an independent resampling here, and with the Bernstein bound the
+ *   Bryson–Denham state constraint p <= 1/9 holds over whole intervals, not only at the points. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness.h"
+#include "problems.h"
+#include "solver/solver.h"
+#include "tap.h"
+#include "toy_models.h"
+
+typedef struct solved {
+    tldr_ocp *ocp;
+    tldr_solution sol;
+    double *x, *lam, *zl, *zu;
+    tldr_solver_result res;
+    int ok;
+} solved;
+
+static void solved_free(solved *s)
+{
+    tldr_solution_free(&s->sol);
+    tldr_ocp_free(s->ocp);
+    free(s->x);
+    memset(s, 0, sizeof *s);
+}
+
+/* Graded mesh: fractions ((k/N) + (k/N)^2) / 2, intervals shrinking towards the start. */
+static void graded(int N, double *fr)
+{
+    for (int k = 0; k <= N; k++) {
+        double s = (double)k / N;
+        fr[k] = 0.5 * (s + s * s);
+    }
+    fr[N] = 1.0;
+}
+
+/* Builds prob on `fr` (NULL: uniform) and solves it, from `guess` (with duals if given) or the straight line. */
+static int solve(harness_setup prob, tldr_model *m, tldr_transcription tr, int N, const double *fr,
+                 const tldr_solution *guess, const tldr_duals *duals, solved *s)
+{
+    memset(s, 0, sizeof *s);
+    tldr_error err = {0};
+    tldr_ocp_settings os;
+    tldr_ocp_settings_default(&os);
+    os.transcription = tr;
+    tldr_status st = tldr_ocp_create(&s->ocp, &os, &err);
+    if (st == TLDR_OK) st = prob(s->ocp, N, m, &err);
+    if (st == TLDR_OK) st = tldr_ocp_set_mesh(s->ocp, 0, N, fr, &err);
+    if (st == TLDR_OK) st = tldr_ocp_build(s->ocp, &err);
+    tldr_nlp nlp;
+    if (st == TLDR_OK) st = tldr_ocp_nlp(s->ocp, &nlp, &err);
+    if (st == TLDR_OK) {
+        s->x = calloc((size_t)(3 * nlp.n + nlp.m), sizeof(double));
+        s->zl = s->x + nlp.n;
+        s->zu = s->zl + nlp.n;
+        s->lam = s->zu + nlp.n;
+        st = guess ? tldr_ocp_guess_from(s->ocp, guess, s->x, &err) : tldr_ocp_initial_guess(s->ocp, s->x, &err);
+    }
+    tldr_solver_settings ss;
+    tldr_solver_settings_default(&ss);
+    if (st == TLDR_OK && duals) {
+        st = tldr_ocp_duals_guess(s->ocp, duals, s->lam, s->zl, s->zu, &err);
+        ss.warm_start = 1;
+        ss.warm_mu_init = 1e-9;
+    }
+    if (st == TLDR_OK) st = tldr_solver_solve(&nlp, &ss, s->x, s->lam, s->zl, s->zu, &s->res, &err);
+    if (st == TLDR_OK) st = tldr_ocp_extract(s->ocp, s->x, &s->sol, &err);
+    if (st != TLDR_OK) tap_diag("solve (%s, N = %d): %s", tr == TLDR_TRAPEZOID ? "trapezoid" : "HS", N, err.msg);
+    return s->ok = st == TLDR_OK;
+}
+
+/* Independent resampling: worst relative excess of state 0 over x_hi and of output 0 over c_hi at 10 sub-steps. */
+static double resample_worst(const solved *s, const tldr_model *m, double x_hi, double c_hi, double c_scale)
+{
+    const tldr_phase_solution *ps = &s->sol.phases[0];
+    double worst = 0, y[8], x[4], u[4];
+    tldr_error err;
+    for (int k = 0; k < ps->intervals; k++)
+        for (int j = 1; j < 10; j++) {
+            double t = ps->duration_s * (ps->mesh[k] + (ps->mesh[k + 1] - ps->mesh[k]) * j / 10.0);
+            tldr_solution_eval(&s->sol, t, NULL, x, u, &err);
+            m->ops->eval(m, x, u, y, &err);
+            if (isfinite(x_hi)) worst = fmax(worst, (x[0] - x_hi) / fabs(x_hi));
+            if (isfinite(c_hi)) worst = fmax(worst, (y[m->nx] - c_hi) / c_scale);
+        }
+    return worst;
+}
+
+int main(void)
+{
+    tldr_model m;
+    tldr_error err = {0};
+    if (toy_double_integrator(&m, &err) != TLDR_OK) {
+        tap_ok(0, "double integrator: %s", err.msg);
+        return tap_done();
+    }
+    double fr[81];
+    solved a, b, c;
+
+    /* HS exact on a graded mesh; the points sit at the mesh's times */
+    graded(7, fr);
+    if (solve(prob_block_move, &m, TLDR_HERMITE_SIMPSON, 7, fr, NULL, NULL, &a)) {
+        tap_close(a.sol.objective, BLOCK_MOVE_J, 1e-8, "hermite-simpson, graded mesh N = 7: J = 12 exactly (%.12f)",
+                  a.sol.objective);
+        const tldr_phase_solution *ps = &a.sol.phases[0];
+        double dt = 0;
+        for (int k = 0; k <= 7; k++) dt = fmax(dt, fabs(ps->t[2 * k] - fr[k] * ps->duration_s));
+        for (int k = 0; k < 7; k++) dt = fmax(dt, fabs(ps->t[2 * k + 1] - 0.5 * (fr[k] + fr[k + 1]) * ps->duration_s));
+        tap_ok(dt < 1e-15, "node and midpoint times follow the mesh (worst %.1e s)", dt);
+        /* the exact optimum a* = 6 - 12 t is reproduced between the points too */
+        double du = 0, u[2], x[2];
+        for (int j = 0; j <= 100; j++) {
+            tldr_solution_eval(&a.sol, j / 100.0, NULL, x, u, &err);
+            du = fmax(du, fabs(u[0] - (6 - 12 * j / 100.0)));
+        }
+        tap_ok(du < 1e-6, "interpolated control = 6 - 12 t on the graded mesh (worst %.1e)", du);
+    }
+    solved_free(&a);
+
+    /* trapezoid on graded meshes converges to J* at second order */
+    double e[2];
+    for (int i = 0; i < 2; i++) {
+        int N = 20 * (i + 1);
+        graded(N, fr);
+        e[i] = solve(prob_block_move, &m, TLDR_TRAPEZOID, N, fr, NULL, NULL, &a) ? fabs(a.sol.objective - BLOCK_MOVE_J)
+                                                                                 : NAN;
+        solved_free(&a);
+    }
+    tap_ok(e[1] < e[0] && log2(e[0] / e[1]) > 1.8, "trapezoid, graded mesh: error %.2e (N = 20) -> %.2e (N = 40), "
+           "order %.2f", e[0], e[1], log2(e[0] / e[1]));
+
+    /* guess_from: a coarse uniform solution interpolated onto a graded mesh */
+    if (solve(prob_block_move_power, &m, TLDR_TRAPEZOID, 10, NULL, NULL, NULL, &a)) {
+        graded(23, fr);
+        tldr_ocp_settings os;
+        tldr_ocp_settings_default(&os);
+        tldr_ocp *o = NULL;
+        int ok = tldr_ocp_create(&o, &os, &err) == TLDR_OK && prob_block_move_power(o, 23, &m, &err) == TLDR_OK &&
+                 tldr_ocp_set_mesh(o, 0, 23, fr, &err) == TLDR_OK && tldr_ocp_build(o, &err) == TLDR_OK;
+        tldr_nlp nlp;
+        ok = ok && tldr_ocp_nlp(o, &nlp, &err) == TLDR_OK;
+        double *x = ok ? malloc(sizeof(double) * (size_t)nlp.n) : NULL;
+        ok = ok && x && tldr_ocp_guess_from(o, &a.sol, x, &err) == TLDR_OK;
+        double worst = 0;
+        if (ok) {
+            tap_close(x[0], a.sol.phases[0].duration_s, 1e-15, "guess_from: duration from the solution");
+            for (int k = 0; k <= 23; k++) { /* point k: T, then z_k = (p, v, a) at var 1 + 3k */
+                double xs[2], us[1];
+                tldr_solution_eval(&a.sol, fr[k] * a.sol.phases[0].duration_s, NULL, xs, us, &err);
+                worst = fmax(worst, fmax(fabs(x[1 + 3 * k] - xs[0]), fmax(fabs(x[2 + 3 * k] - xs[1]), fabs(x[3 + 3 * k] - us[0]))));
+            }
+        }
+        tap_ok(ok && worst < 1e-15, "guess_from: every point of the graded mesh holds the old interpolant (%s, worst %.1e)",
+               ok ? "ok" : err.msg, worst);
+        free(x);
+        tldr_ocp_free(o);
+
+        /* the same mesh again from primal + interpolated duals: already optimal */
+        tldr_duals d;
+        if (tldr_ocp_duals_extract(a.ocp, a.lam, a.zl, a.zu, &d, &err) == TLDR_OK) {
+            if (solve(prob_block_move_power, &m, TLDR_TRAPEZOID, 10, NULL, &a.sol, &d, &b))
+                tap_ok(b.res.iterations <= 3 && fabs(b.sol.objective - a.sol.objective) < 1e-9 * fabs(a.sol.objective),
+                       "duals round trip: re-solve takes %d iterations (cold %d), objective %.12f vs %.12f",
+                       b.res.iterations, a.res.iterations, b.sol.objective, a.sol.objective);
+            solved_free(&b);
+            /* onto a refined mesh: still converges, and in fewer iterations than cold */
+            graded(23, fr);
+            int cold_ok = solve(prob_block_move_power, &m, TLDR_TRAPEZOID, 23, fr, NULL, NULL, &c);
+            if (solve(prob_block_move_power, &m, TLDR_TRAPEZOID, 23, fr, &a.sol, &d, &b) && cold_ok)
+                tap_ok(b.res.iterations < c.res.iterations && fabs(b.sol.objective - c.sol.objective) < 1e-7,
+                       "warm start on a finer mesh: %d iterations (cold %d), same optimum (%.9f vs %.9f)",
+                       b.res.iterations, c.res.iterations, b.sol.objective, c.sol.objective);
+            solved_free(&b);
+            solved_free(&c);
+            tldr_duals_free(&d);
+        } else {
+            tap_ok(0, "duals_extract: %s", err.msg);
+        }
+
+        /* check_between agrees with the resampling here (output a v <= 2 violated between points) */
+        tldr_ocp_violation w;
+        double *per = malloc(sizeof(double) * 10);
+        int okc = tldr_ocp_check_between(a.ocp, &a.sol, 10, per, &w, &err) == TLDR_OK;
+        double mine = resample_worst(&a, &m, INFINITY, 2.0, 2.0), maxper = 0;
+        for (int k = 0; okc && k < 10; k++) maxper = fmax(maxper, per[k]);
+        tap_ok(okc && w.worst > 1e-6 && fabs(w.worst - mine) < 1e-12 && maxper == w.worst &&
+                   strstr(w.what, "output av above its upper bound"),
+               "check_between: worst %.3e (%s at t = %.3f s) = resampled %.3e = max per interval", w.worst, w.what,
+               w.t_s, mine);
+        free(per);
+    }
+    solved_free(&a);
+
+    /* Bryson–Denham: p <= 1/9 over whole intervals (Bernstein control-point bound), not only at the nodes */
+    if (solve(prob_bryson_denham, &m, TLDR_TRAPEZOID, 10, NULL, NULL, NULL, &a)) {
+        tldr_ocp_violation w;
+        double mine = resample_worst(&a, &m, BRYSON_DENHAM_L, INFINITY, 1);
+        int okc = tldr_ocp_check_between(a.ocp, &a.sol, 10, NULL, &w, &err) == TLDR_OK;
+        tap_ok(okc && w.worst < 1e-7 && mine < 1e-7, "bryson-denham N = 10: p <= 1/9 between the nodes too (worst %.1e "
+               "of scale; resampled %.1e)", w.worst, mine);
+    }
+    solved_free(&a);
+
+    /* bad meshes are refused with the reason */
+    tldr_ocp *o = NULL;
+    tldr_ocp_settings os;
+    tldr_ocp_settings_default(&os);
+    if (tldr_ocp_create(&o, &os, &err) == TLDR_OK && prob_block_move(o, 3, &m, &err) == TLDR_OK) {
+        const double bad1[] = {0, 0.5, 0.5, 1}, bad2[] = {0, 0.2, 0.6, 0.9};
+        tap_ok(tldr_ocp_set_mesh(o, 0, 3, bad1, &err) == TLDR_ERR_INVALID && strstr(err.msg, "increase"),
+               "a repeated mesh fraction is refused (%s)", err.msg);
+        tap_ok(tldr_ocp_set_mesh(o, 0, 3, bad2, &err) == TLDR_ERR_INVALID && strstr(err.msg, "from 0 to 1"),
+               "a mesh not ending at 1 is refused (%s)", err.msg);
+    }
+    tldr_ocp_free(o);
+    tldr_model_destroy(&m);
+    return tap_done();
+}
