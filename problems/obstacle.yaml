@@ -31,3 +31,6 @@ horizon: 60.0              # s, upper bound on each phase's duration
 transcription:
   method: trapezoid
   intervals: 20            # per phase (roll to the edge, pivot)
+  refine_passes: 5         # split intervals until every constraint holds within 1e-4 of its scale between
+                           # the points: the 20-interval optimum (3.66 s) leans on violations there (1.4 %
+                           # of scale); refined (40 -> 129 intervals) the climb takes 3.956 s

@@ -131,9 +131,13 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         ph->c_scale[tc] = Mg;
         ph->c_hi[lg] = 1.0; /* set per homotopy step */
         ph->c_scale[lg] = Mg * r;
+        if ((st = tldr_task_add_relaxed(rep, phase, lg, Mg * r, err)) != TLDR_OK) return st;
+        /* lambda_i vt_i <= eps keeps the friction law T = +mu_t lambda on the side where it holds (a pushing tip
+         * slides backward or sticks). Without tip friction (mu_t = 0, T = 0) the sliding direction does not matter,
+         * and the product would only add a complementarity the optimiser must respect for nothing. */
+        if (cp->mu_t == 0) continue;
         ph->c_hi[lv] = 1.0;
         ph->c_scale[lv] = Mg * cp->v_max;
-        if ((st = tldr_task_add_relaxed(rep, phase, lg, Mg * r, err)) != TLDR_OK) return st;
         if ((st = tldr_task_add_relaxed(rep, phase, lv, Mg * cp->v_max, err)) != TLDR_OK) return st;
     }
     /* objective */

@@ -139,9 +139,10 @@ typedef struct tldr_problem {
     struct {
         tldr_transcription_kind method; /* transcription.method: trapezoid (default) | hermite-simpson */
         int intervals;                  /* transcription.intervals, default 100, 1..100000 */
-        /* transcription.refine_tol: after the solve, resample every interval at 10 sub-steps through the
-         * interpolant; while some bound or path constraint is violated there by more than this fraction of its
-         * scale, split those intervals and re-solve from the interpolated solution. 0 = off. Default 1e-4. */
+        /* transcription.refine_tol: after the solve every interval is resampled at 10 sub-steps through the
+         * interpolant (always; the worst is reported); with refine_passes > 0, while some bound or path constraint
+         * is violated there by more than this fraction of its scale, those intervals are split and the problem
+         * re-solved from the interpolated solution. 0: no threshold. Default 1e-4. */
         double refine_tol;
         int refine_passes;              /* transcription.refine_passes: at most this many re-solves, default 0 (check only), 0..20 */
     } transcription;
