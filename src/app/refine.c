@@ -15,6 +15,8 @@ static void free_meshes(tldr_phase_mesh *m, int n)
 
 /* The solution's meshes, with every interval whose worst violation v exceeds tol split into
  * clamp(ceil(sqrt(v / tol)), 2, 4) equal parts (the interpolation error of a smooth arc falls as h^2). */
+static int parts_of(double v, double tol) { return v > tol ? (int)fmin(4, fmax(2, ceil(sqrt(v / tol)))) : 1; }
+
 static tldr_status split_meshes(const tldr_solution *sol, const double *viol, double tol, tldr_phase_mesh *out,
                                 tldr_error *err)
 {
@@ -22,7 +24,7 @@ static tldr_status split_meshes(const tldr_solution *sol, const double *viol, do
     for (int p = 0; p < sol->nphases; p++) {
         const tldr_phase_solution *ps = &sol->phases[p];
         int n = 0;
-        for (int k = 0; k < ps->intervals; k++) n += v[k] > tol ? (int)fmin(4, fmax(2, ceil(sqrt(v[k] / tol)))) : 1;
+        for (int k = 0; k < ps->intervals; k++) n += parts_of(v[k], tol);
         out[p].intervals = n;
         out[p].frac = malloc(sizeof(double) * (size_t)(n + 1));
         if (!out[p].frac) {
@@ -31,7 +33,7 @@ static tldr_status split_meshes(const tldr_solution *sol, const double *viol, do
         }
         int j = 0;
         for (int k = 0; k < ps->intervals; k++) {
-            const int parts = v[k] > tol ? (int)fmin(4, fmax(2, ceil(sqrt(v[k] / tol)))) : 1;
+            const int parts = parts_of(v[k], tol);
             for (int i = 0; i < parts; i++)
                 out[p].frac[j++] = ps->mesh[k] + (ps->mesh[k + 1] - ps->mesh[k]) * i / parts;
         }
@@ -113,7 +115,10 @@ tldr_status tldr_app_refine_mesh(const tldr_problem *p, const tldr_solver_settin
            rec.npasses < TLDR_MAX_REFINE) {
         tldr_phase_mesh meshes[8], old[8];
         const int np = rep->solution.nphases;
-        if (np > 8) break;
+        if (np > 8) {
+            st = tldr_error_set(err, TLDR_ERR_INVALID, "refine: %d phases (at most 8 are refined)", np);
+            break;
+        }
         if ((st = split_meshes(&rep->solution, viol, tol, meshes, err)) != TLDR_OK) break;
         for (int k = 0; k < np; k++) {
             const tldr_phase_solution *ps = &rep->solution.phases[k];
