@@ -26,4 +26,6 @@ sundials_dep = declare_dependency(dependencies : [
 inc = include_directories('src')
 
 subdir('src')
+# The executable is built at the top of the build directory (build/tldropt), the path README.md names.
+tldropt_exe = executable('tldropt', 'src/cli/main.c', dependencies : [app_dep], install : true)
 subdir('tests')

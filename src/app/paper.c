@@ -10,8 +10,8 @@
 #include "model/consistent.h"
 #include "model/geometry.h"
 #include "model/paper.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 
 static void row(FILE *out, const char *q, const char *paper, const char *printed, const char *corrected,
                 const char *note)
@@ -121,16 +121,16 @@ static tldr_status leverage_rows(FILE *out, tldr_error *err)
     double a = 0.0, b = 0.0;
     section(out, "Leverage (m_lever = 0.1 kg at r_c = 0.9 m, m_robot = 25 kg, I = 1.6 kg m^2)");
     tldr_paper_accel pr, co;
-    TRY(tldr_paper_leverage(&p, TLDR_PAPER_PRINTED, 1.5 * PI, &pr, err));
-    TRY(tldr_paper_leverage(&p, TLDR_PAPER_CORRECTED, 1.5 * PI, &co, err));
+    TRY(tldr_paper_leverage(&p, TLDR_PAPER_PRINTED, 1.5 * TLDR_PI, &pr, err));
+    TRY(tldr_paper_leverage(&p, TLDR_PAPER_CORRECTED, 1.5 * TLDR_PI, &co, err));
     row(out, "omega_dot at zeta = 3pi/2 [rad/s^2]", "-", num(&nb, pr.omega_dot), num(&nb, co.omega_dot),
         "Eq:AandOmegaWFinalLeverage");
 
     TRY(tldr_paper_u18_mu_min_printed(&p, &a, err));
     row(out, "min mu_rs, closed form (u-18) as printed", "0.012", num(&nb, a), "-",
         "E14: larger root of a different quadratic, > 1");
-    TRY(tldr_paper_mu_min_bisect(&p, TLDR_PAPER_PRINTED, PI, &a, err));
-    TRY(tldr_paper_mu_min_bisect(&p, TLDR_PAPER_CORRECTED, PI, &b, err));
+    TRY(tldr_paper_mu_min_bisect(&p, TLDR_PAPER_PRINTED, TLDR_PI, &a, err));
+    TRY(tldr_paper_mu_min_bisect(&p, TLDR_PAPER_CORRECTED, TLDR_PI, &b, err));
     row(out, "min mu_rs, Eq:testPotiveA at zeta = pi", "0.012", num(&nb, a), num(&nb, b),
         "bisection; 0.012 only by rounding up; corrected = E6");
     {
@@ -144,14 +144,14 @@ static tldr_status leverage_rows(FILE *out, tldr_error *err)
         q.r_c *= 100.0;
         q.I *= 1e4;
         q.g *= 100.0;
-        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, PI, &c1, err));
-        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, PI, &c2, err));
+        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, TLDR_PI, &c1, err));
+        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, TLDR_PI, &c2, err));
         row(out, "min mu_rs, same with lengths in cm", "-", num(&nb, c1), num(&nb, c2),
             "E6: printed inequality is unit-dependent");
         q = p;
         q.I += p.m_lever * p.r_c * p.r_c;
-        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, PI, &c1, err));
-        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, PI, &c2, err));
+        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, TLDR_PI, &c1, err));
+        TRY(tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, TLDR_PI, &c2, err));
         row(out, "min mu_rs with I + m_lever r_c^2", "-", num(&nb, c1), num(&nb, c2),
             "printed rounds to 0.012");
     }
@@ -161,7 +161,7 @@ static tldr_status leverage_rows(FILE *out, tldr_error *err)
     const int N = 2000;
     for (int v = 0; v < 2; v++)
         for (int i = 1; i < N; i++) {
-            double z = PI + PI * i / N, mu = 0.0, m1 = 0.0, m0 = 0.0;
+            double z = TLDR_PI + TLDR_PI * i / N, mu = 0.0, m1 = 0.0, m0 = 0.0;
             TRY(tldr_paper_mu_min_bisect(&p, (tldr_paper_variant)v, z, &mu, err));
             if (mu > worst_mu[v]) {
                 worst_mu[v] = mu;
@@ -174,7 +174,7 @@ static tldr_status leverage_rows(FILE *out, tldr_error *err)
             if (fabs(cos(z)) > 1e-9 && (m0 >= 0.0) != (cos(z) > 0.0)) mu0_ok[v] = 0;
         }
     char wz[2][32];
-    for (int v = 0; v < 2; v++) snprintf(wz[v], sizeof wz[v], "pi+%.2g", worst_z[v] - PI);
+    for (int v = 0; v < 2; v++) snprintf(wz[v], sizeof wz[v], "pi+%.2g", worst_z[v] - TLDR_PI);
     snprintf(note, sizeof note, "grid of %d angles; sup %.7g / %.7g at the first grid point", N - 1, worst_mu[0],
              worst_mu[1]);
     row(out, "worst-case zeta on (pi, 2pi) for min mu_rs", "pi", wz[0], wz[1], note);
@@ -199,7 +199,7 @@ static tldr_status ode_rows(FILE *out, tldr_error *err)
     int k1 = 0, k2 = 0;
     section(out, "Geometry (r = 0.4 m, l_max = 0.1 m, flat ground) and the ODE zeta'' = A sin(zeta)");
     TRY(tldr_geo_reach(&g, &zmax, err));
-    snprintf(note, sizeof note, "arccos(r/(r + l_max)) = %.4f deg", zmax * 180.0 / PI);
+    snprintf(note, sizeof note, "arccos(r/(r + l_max)) = %.4f deg", zmax * 180.0 / TLDR_PI);
     row(out, "stroke limit zeta_max [rad]", "-", num(&nb, zmax), "same", note);
     TRY(tldr_geo_dl_dzeta(&g, zmax, &v, err));
     row(out, "dl/dzeta at zeta_max [m/rad]", "-", num(&nb, v), "same", "Eq:lWithZeta derived (missing in paper)");
@@ -238,7 +238,7 @@ static tldr_status ode_rows(FILE *out, tldr_error *err)
         }
         snprintf(q, sizeof q, "A = %g, l_dot = %g m/s: force meets geometry [deg]", A, ld);
         snprintf(note, sizeof note, "at rate %.4g rad/s; beyond it geometry limits", s);
-        row(out, q, "-", num(&nb, 0.5 * (lo + hi) * 180.0 / PI), "same", note);
+        row(out, q, "-", num(&nb, 0.5 * (lo + hi) * 180.0 / TLDR_PI), "same", note);
     }
     for (int i = 0; i < 2; i++) {
         double sep = 0.0, geo1 = 0.0;

@@ -7,8 +7,8 @@
 #include "model/geometry.h"
 #include "model/paper.h"
 #include "plot/svg.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 #define NS 241 /* samples per branch */
 
 /* Upper branch of the orbit with energy H over [za, zb], lower branch back, separated by a NaN gap (or closing the
@@ -18,7 +18,7 @@ static tldr_status orbit(double A, double H, double za, double zb, int closed, d
                          tldr_error *err)
 {
     for (int i = 0; i < NS; i++) {
-        double zeta = za + (zb - za) * 0.5 * (1.0 - cos(PI * i / (NS - 1))), zd;
+        double zeta = za + (zb - za) * 0.5 * (1.0 - cos(TLDR_PI * i / (NS - 1))), zd;
         tldr_error e2;
         if (tldr_paper_ode_orbit_rate(A, H, zeta, &zd, &e2) != TLDR_OK)
             zd = A * cos(zeta) - H < 1e-9 * A ? 0.0 : NAN; /* round-off at a turning point: ζ̇ = 0 */
@@ -52,22 +52,22 @@ static tldr_status portrait_panel(tldr_svg_canvas *cv, double A, double y0, cons
     if (st == TLDR_OK) st = tldr_svg_chart_title(ch, title, err);
     if (st == TLDR_OK) st = tldr_svg_chart_xlabel(ch, "rod angle ζ", "rad", err);
     if (st == TLDR_OK) st = tldr_svg_chart_ylabel(ch, "rate dζ/dt", "rad/s", err);
-    if (st == TLDR_OK) st = tldr_svg_chart_xrange(ch, 0.0, 2.0 * PI, err);
+    if (st == TLDR_OK) st = tldr_svg_chart_xrange(ch, 0.0, 2.0 * TLDR_PI, err);
     tldr_svg_chart_legend(ch, TLDR_SVG_LEGEND_OUTSIDE_RIGHT);
     /* separatrix H = A through the saddles (0, 0) and (2π, 0) */
-    if (st == TLDR_OK) st = orbit(A, A, 0.0, 2.0 * PI, 0, x, y, err);
+    if (st == TLDR_OK) st = orbit(A, A, 0.0, 2.0 * TLDR_PI, 0, x, y, err);
     if (st == TLDR_OK) st = tldr_svg_chart_add_series(ch, "separatrix H = A", x, y, 2 * NS + 1, &sep, err);
     /* rotating orbits H > A */
     const double qs[2] = {1.6, 2.5};
     for (int i = 0; i < 2 && st == TLDR_OK; i++) {
-        st = orbit(A, A * qs[i], 0.0, 2.0 * PI, 0, x, y, err);
+        st = orbit(A, A * qs[i], 0.0, 2.0 * TLDR_PI, 0, x, y, err);
         if (st == TLDR_OK)
             st = tldr_svg_chart_add_series(ch, i == 0 ? "rotating orbits H > A" : NULL, x, y, 2 * NS + 1, &rot, err);
     }
     /* librating orbits H = A cos ζ0 < A around the centre (π, 0) */
-    const double z0s[4] = {PI / 3.0, PI / 2.0, 2.0 * PI / 3.0, 5.0 * PI / 6.0};
+    const double z0s[4] = {TLDR_PI / 3.0, TLDR_PI / 2.0, 2.0 * TLDR_PI / 3.0, 5.0 * TLDR_PI / 6.0};
     for (int i = 0; i < 4 && st == TLDR_OK; i++) {
-        st = orbit(A, A * cos(z0s[i]), z0s[i], 2.0 * PI - z0s[i], 1, x, y, err);
+        st = orbit(A, A * cos(z0s[i]), z0s[i], 2.0 * TLDR_PI - z0s[i], 1, x, y, err);
         if (st == TLDR_OK)
             st = tldr_svg_chart_add_series(ch, i == 0 ? "librating orbits H < A" : NULL, x, y, 2 * NS + 1, &lib, err);
     }
@@ -161,7 +161,7 @@ tldr_status tldr_app_paper_force_vs_geometry(const char *path, tldr_error *err)
         if (!isfinite(zc)) continue;
         st = tldr_paper_ode_separatrix(A, zc, &zd, err);
         char note[64];
-        snprintf(note, sizeof note, "%.1f°", zc * 180.0 / PI);
+        snprintf(note, sizeof note, "%.1f°", zc * 180.0 / TLDR_PI);
         if (st == TLDR_OK) st = tldr_svg_chart_add_note(ch, zc, zd, note, 1, err);
     }
     if (st == TLDR_OK) {

@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "model/consistent.h"
+#include "core/constants.h"
 
 static int on_edge(const tldr_solve_report *rep, int p)
 {
@@ -27,7 +28,7 @@ void tldr_rod_tip(const tldr_solve_report *rep, int p, const double *x, int i, d
     const tldr_consistent_params *cp = &rep->rods;
     double cx, cy;
     tldr_rod_centre(rep, p, x, &cx, &cy);
-    const double zeta = x[0] + cp->phase + 2 * 3.14159265358979323846 * i / cp->K;
+    const double zeta = x[0] + cp->phase + TLDR_TWO_PI * i / cp->K;
     const double reach = cp->r + x[tldr_consistent_ix_l(cp->K, i)];
     *tx = cx - reach * sin(zeta);
     *ty = cy - reach * cos(zeta);

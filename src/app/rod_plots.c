@@ -8,8 +8,8 @@
 #include "app/rod_geometry.h"
 #include "model/consistent.h"
 #include "plot/svg.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 
 enum { PANEL_W = 820, PANEL_H = 230, FRAMES = 6 };
 
@@ -218,7 +218,7 @@ static tldr_status filmstrip(const tldr_solve_report *rep, const char *title, co
         if ((st = tldr_svg_line(cv, fw * f + 8, gy, fw * (f + 1) - 8, gy, &ground, err)) != TLDR_OK) break;
         if ((st = tldr_svg_circle(cv, ox, cy, cp->r * scale, &shell, err)) != TLDR_OK) break;
         for (int i = 0; i < K && st == TLDR_OK; i++) {
-            double zeta = theta + cp->phase + 2 * PI * i / K, tx, ty;
+            double zeta = theta + cp->phase + 2 * TLDR_PI * i / K, tx, ty;
             tldr_rod_tip(rep, ph, x, i, &tx, &ty); /* world frame, y up */
             double x1 = ox - cp->r * 0.55 * sin(zeta) * scale, y1 = cy + cp->r * 0.55 * cos(zeta) * scale;
             double x2 = ox + (tx - cx_m) * scale, y2 = cy - (ty - cy_m) * scale;

@@ -27,8 +27,8 @@
 #include "app/rod_phase.h"
 #include "app/task.h"
 #include "model/consistent_impact.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 
 /* Smallest static actuator force that starts the pivot from rest, over the rods that reach the lower ground at
  * onset; *best_rod = -1 when none reaches. */
@@ -41,8 +41,8 @@ static double onset_force(const tldr_consistent_params *cp, double theta_e, int 
     *best_rod = -1;
     *best_zeta = NAN;
     for (int i = 0; i < cp->K; i++) {
-        double zeta = remainder(theta_e + cp->phase + 2 * PI * i / cp->K, 2 * PI);
-        if (!(zeta > 0 && zeta < PI / 2)) continue;   /* only rods behind and below the centre push forward */
+        double zeta = remainder(theta_e + cp->phase + 2 * TLDR_PI * i / cp->K, 2 * TLDR_PI);
+        if (!(zeta > 0 && zeta < TLDR_PI / 2)) continue;   /* only rods behind and below the centre push forward */
         double l = yc / cos(zeta) - r;
         if (l < 0 || l > cp->l_max) continue;          /* cannot reach the ground */
         double arm = r * sin(phi0) + yc * tan(zeta) - cp->mu_t * h;

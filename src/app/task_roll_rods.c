@@ -19,13 +19,14 @@
 #include <stdio.h>
 
 #include "app/rod_phase.h"
+#include "core/constants.h"
 
 /* Rods can push on flat ground only while zeta_i is in (0, zeta_max), zeta_max = acos(r / (r + stroke)); K rods
  * cover K zeta_max of the circle. With less than 2 pi there are gaps where no rod can push: the roll then relies on
  * momentum or leverage there (model.md §3b). A warning, not an error: such rolls are often still feasible. */
 static void push_window_warning(const tldr_consistent_params *cp, tldr_solve_report *rep)
 {
-    const double zmax = acos(cp->r / (cp->r + cp->l_max)), two_pi = 6.283185307179586;
+    const double zmax = acos(cp->r / (cp->r + cp->l_max)), two_pi = TLDR_TWO_PI;
     const int need = (int)ceil(two_pi / zmax - 1e-12);
     if (cp->K >= need) return;
     snprintf(rep->warnings, sizeof rep->warnings,

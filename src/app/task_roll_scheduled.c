@@ -17,8 +17,8 @@
 #include "app/rod_phase.h"
 #include "app/solve_scheduled.h"
 #include "model/consistent_implicit.h"
+#include "core/constants.h"
 
-#define TWO_PI 6.283185307179586
 
 typedef struct pass {
     double theta; /* roll angle at which the rod is straight down (zeta = 0) [rad] */
@@ -49,13 +49,13 @@ tldr_status tldr_schedule_derive(const tldr_problem *p, int *entry, int *n, tldr
     pass ps[4 * TLDR_MAX_SCHEDULE];
     int np = 0;
     for (int i = 0; i < K; i++) {
-        double alpha = p->robot.rods.phase_rad + TWO_PI * i / K;
-        double th = fmod(-alpha, TWO_PI);
-        if (th < -tol) th += TWO_PI;
-        if (th > TWO_PI - tol) th -= TWO_PI;
+        double alpha = p->robot.rods.phase_rad + TLDR_TWO_PI * i / K;
+        double th = fmod(-alpha, TLDR_TWO_PI);
+        if (th < -tol) th += TLDR_TWO_PI;
+        if (th > TLDR_TWO_PI - tol) th -= TLDR_TWO_PI;
         if (fabs(th) <= tol) th = 0.0;
-        if (th - TWO_PI > -zmax) th -= TWO_PI; /* already in its window at the start, and within reach */
-        for (; th < target + zmax; th += TWO_PI) {
+        if (th - TLDR_TWO_PI > -zmax) th -= TLDR_TWO_PI; /* already in its window at the start, and within reach */
+        for (; th < target + zmax; th += TLDR_TWO_PI) {
             if (np == (int)(sizeof ps / sizeof ps[0]))
                 return tldr_error_set(err, TLDR_ERR_INPUT, "%s: the roll passes more than %d rods under the centre; "
                                       "give contact.schedule or split the roll", p->source_path, TLDR_MAX_SCHEDULE);
@@ -210,7 +210,7 @@ static tldr_status clock_model_create(tldr_model *out, const tldr_model *inner, 
 /* Extension that puts rod `rod`'s tip on flat ground at roll angle theta, clamped to the stroke (used for guesses). */
 static double ground_extension(const tldr_consistent_params *cp, int rod, double theta)
 {
-    double z = remainder(theta + cp->phase + TWO_PI * rod / cp->K, TWO_PI);
+    double z = remainder(theta + cp->phase + TLDR_TWO_PI * rod / cp->K, TLDR_TWO_PI);
     if (fabs(z) >= 1.5) return cp->l_max;
     return fmin(fmax(cp->r / cos(z) - cp->r, 0.0), cp->l_max);
 }
@@ -218,8 +218,8 @@ static double ground_extension(const tldr_consistent_params *cp, int rod, double
 /* The first roll angle > from at which rod `rod` is straight down (zeta = 0) [rad]. */
 static double pass_after(const tldr_consistent_params *cp, int rod, double from)
 {
-    double th = fmod(-(cp->phase + TWO_PI * rod / cp->K) - from, TWO_PI);
-    if (th <= 0) th += TWO_PI;
+    double th = fmod(-(cp->phase + TLDR_TWO_PI * rod / cp->K) - from, TLDR_TWO_PI);
+    if (th <= 0) th += TLDR_TWO_PI;
     return from + th;
 }
 

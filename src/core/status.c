@@ -62,10 +62,3 @@ tldr_status tldr_error_prefix(tldr_error *err, const char *fmt, ...)
     err->msg[plen + old] = '\0';
     return err->code;
 }
-
-void tldr_error_clear(tldr_error *err)
-{
-    if (!err) return;
-    err->code = TLDR_OK;
-    err->msg[0] = '\0';
-}

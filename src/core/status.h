@@ -47,7 +47,4 @@ tldr_status tldr_error_prefix(tldr_error *err, const char *fmt, ...)
 #endif
     ;
 
-/* Clears an error to TLDR_OK with an empty message. */
-void tldr_error_clear(tldr_error *err);
-
 #endif

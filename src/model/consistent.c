@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "core/constants.h"
 
 #define MAXK TLDR_CONSISTENT_MAX_RODS
 #define NL TLDR_CGEN_NL
@@ -568,7 +569,7 @@ tldr_status tldr_consistent_model_create(tldr_model *m, const tldr_consistent_pa
 
 void tldr_consistent_pack(const tldr_consistent_params *p, double *P, double *alpha)
 {
-    for (int i = 0; i < p->K; i++) alpha[i] = p->phase + 2.0 * 3.14159265358979323846 * i / p->K;
+    for (int i = 0; i < p->K; i++) alpha[i] = p->phase + TLDR_TWO_PI * i / p->K;
     P[TLDR_CGEN_P_R] = p->r;
     P[TLDR_CGEN_P_M] = p->M;
     P[TLDR_CGEN_P_I0] = p->I0;

@@ -11,8 +11,8 @@
 #include "model/consistent.h"
 
 #include <math.h>
+#include "core/constants.h"
 
-#define PI_D 3.14159265358979323846
 
 typedef struct lever_ctx {
     tldr_model m;
@@ -41,7 +41,7 @@ tldr_status tldr_consistent_leverage_onset_friction(double r, double M, double I
 {
     const char *fn = "tldr_consistent_leverage_onset_friction";
     if (!mu_out) return tldr_error_set(err, TLDR_ERR_INVALID, "%s: NULL output", fn);
-    if (!(g > 0) || !(m_lever > 0) || !(r_c > 0) || !(dzeta0 > 0 && dzeta0 < PI_D))
+    if (!(g > 0) || !(m_lever > 0) || !(r_c > 0) || !(dzeta0 > 0 && dzeta0 < TLDR_PI))
         return tldr_error_set(err, TLDR_ERR_INVALID,
                               "%s: need g > 0 (%g), m_lever > 0 (%g kg), r_c > 0 (%g m), 0 < dzeta0 < pi (%g rad)",
                               fn, g, m_lever, r_c, dzeta0);
@@ -64,7 +64,7 @@ tldr_status tldr_consistent_leverage_onset_friction(double r, double M, double I
         return st;
     }
 
-    const double th0 = PI_D + dzeta0, th1 = 2.0 * PI_D;
+    const double th0 = TLDR_PI + dzeta0, th1 = 2.0 * TLDR_PI;
     double x0[4] = {th0, 0.0, 0.0, 0.0};
     if ((st = tldr_consistent_energy(&c.m, x0, &c.V0, NULL, err))) goto done;
 

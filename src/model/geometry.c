@@ -2,6 +2,7 @@
 #include "model/geometry.h"
 
 #include <math.h>
+#include "core/constants.h"
 
 #define HALF_PI 1.57079632679489661923
 
@@ -137,7 +138,7 @@ tldr_status tldr_geo_min_rods(const tldr_geometry *g, int *k_min, tldr_error *er
         return tldr_error_set(err, TLDR_ERR_INVALID,
                               "geo_min_rods: reach zeta_max = 0 (l_max = %g m, y_c - r = %g m): no rod can push",
                               g->l_max, g->y_c - g->r);
-    double ratio = 2.0 * 3.14159265358979323846 / zmax;
+    double ratio = TLDR_TWO_PI / zmax;
     if (ratio > 1e6)
         return tldr_error_set(err, TLDR_ERR_INVALID, "geo_min_rods: reach %g rad needs more than 1e6 rods", zmax);
     /* A spacing exactly equal to ζ_max suffices (hand-over at the boundary), so tolerate round-off. */

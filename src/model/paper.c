@@ -2,10 +2,9 @@
 #include "model/paper.h"
 
 #include <math.h>
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
-#define TWO_PI (2.0 * PI)
-#define HALF_PI (0.5 * PI)
+#define HALF_PI (0.5 * TLDR_PI)
 
 tldr_paper_params tldr_paper_params_default(void)
 {
@@ -102,7 +101,7 @@ tldr_status tldr_paper_tau_f(const tldr_paper_params *p, double zeta, double F_p
  * (E5). */
 static double rolling_factor(const tldr_paper_params *p, tldr_paper_variant v)
 {
-    return v == TLDR_PAPER_PRINTED ? TWO_PI * p->r_m : p->r_m;
+    return v == TLDR_PAPER_PRINTED ? TLDR_TWO_PI * p->r_m : p->r_m;
 }
 
 tldr_status tldr_paper_a_rotation_obstacle(const tldr_paper_params *p, tldr_paper_variant v, double omega_dot,
@@ -120,9 +119,10 @@ tldr_status tldr_paper_u4_obstacle(const tldr_paper_params *p, tldr_paper_varian
     double a_direct, tau_f;
     CHECK(tldr_paper_a_direct_obstacle(p, zeta, F_p, &a_direct, err));
     CHECK(tldr_paper_tau_f(p, zeta, F_p, &tau_f, err));
-    double omega_dot = tau_f / p->I; /* (u-3) */
+    double omega_dot = tau_f / p->I, a_rotation; /* (u-3) */
+    CHECK(tldr_paper_a_rotation_obstacle(p, v, omega_dot, &a_rotation, err));
     acc->a_v = 0.0;
-    acc->a_h = a_direct + rolling_factor(p, v) * omega_dot;
+    acc->a_h = a_direct + a_rotation;
     acc->omega_dot = omega_dot;
     return TLDR_OK;
 }
@@ -258,7 +258,7 @@ tldr_status tldr_paper_final_without_split(const tldr_paper_params *p, tldr_pape
     if (v == TLDR_PAPER_PRINTED) {
         /* Printed bracket: μ_rs 2π (μ_rs μ_s r² + cos²ζ (1 − μ_s)) + (1 − μ_rs) μ_s / m — the last term inherits the
          * prefactor's I⁻¹ (E8); ω̇ row keeps cos²ζ/r (E7). */
-        acc->a_h = pre * (mr * TWO_PI * (mr * ms * r * r + c2 * (1.0 - ms)) + (1.0 - mr) * ms / p->m);
+        acc->a_h = pre * (mr * TLDR_TWO_PI * (mr * ms * r * r + c2 * (1.0 - ms)) + (1.0 - mr) * ms / p->m);
         acc->omega_dot = pre * (mr * ms * r + c2 * (1.0 - ms) / r);
     } else {
         CHECK(check_below_horizontal("Eq:AandOmegaWFinalWithoutSplitVH", zeta, err));
@@ -358,7 +358,7 @@ tldr_status tldr_paper_u16_a_rotation(const tldr_paper_params *p, tldr_paper_var
     double omega_dot;
     CHECK(tldr_paper_u14_leverage_omega_dot(p, zeta, NULL, &omega_dot, err));
     /* Printed "μ_rs 2π ω" with the ω̇ expression inserted: no radius, units s⁻² (E6). */
-    *a = p->mu_rs * (v == TLDR_PAPER_PRINTED ? TWO_PI : p->r_m) * omega_dot;
+    *a = p->mu_rs * (v == TLDR_PAPER_PRINTED ? TLDR_TWO_PI : p->r_m) * omega_dot;
     return TLDR_OK;
 }
 
@@ -390,7 +390,7 @@ tldr_status tldr_paper_test_positive_a(const tldr_paper_params *p, tldr_paper_va
     CHECK(check_args("Eq:testPotiveA", p, v, zeta, mu, err));
     if (mu < 0.0) return tldr_error_set(err, TLDR_ERR_INVALID, "Eq:testPotiveA: mu = %g must be >= 0", mu);
     const double c = cos(zeta);
-    const double coef = v == TLDR_PAPER_PRINTED ? TWO_PI / p->I : p->r_m / p->I;
+    const double coef = v == TLDR_PAPER_PRINTED ? TLDR_TWO_PI / p->I : p->r_m / p->I;
     *margin = mu * coef * (p->r_c + p->r_m * mu * c) - c * (mu - 1.0) / p->m;
     return TLDR_OK;
 }
@@ -434,7 +434,7 @@ tldr_status tldr_paper_mu_min_bisect(const tldr_paper_params *p, tldr_paper_vari
 tldr_status tldr_paper_u18_mu_min_printed(const tldr_paper_params *p, double *mu, tldr_error *err)
 {
     CHECK(check_args("(u-18)", p, TLDR_PAPER_PRINTED, 0.0, 0.0, err));
-    const double k = TWO_PI * p->m / p->I, rc = p->r_c, rm = p->r_m;
+    const double k = TLDR_TWO_PI * p->m / p->I, rc = p->r_c, rm = p->r_m;
     const double rad = ((k * rc) * (k * rc) + 2.0 * k * rc + 4.0 * k * rm + 1.0) / (k * k);
     *mu = (k * (sqrt(rad) + rc) + 1.0) / (2.0 * k * rm);
     return TLDR_OK;
@@ -444,7 +444,7 @@ tldr_status tldr_paper_mu_min_closed(const tldr_paper_params *p, tldr_paper_vari
                                      tldr_error *err)
 {
     CHECK(check_args("Eq:testPotiveA closed form", p, v, 0.0, 0.0, err));
-    const double k = (v == TLDR_PAPER_PRINTED ? TWO_PI : p->r_m) * p->m / p->I;
+    const double k = (v == TLDR_PAPER_PRINTED ? TLDR_TWO_PI : p->r_m) * p->m / p->I;
     const double b = k * p->r_c + 1.0, disc = b * b - 4.0 * k * p->r_m;
     if (disc < 0.0)
         return tldr_error_set(err, TLDR_ERR_INFEASIBLE,
@@ -543,13 +543,13 @@ tldr_status tldr_paper_ode_from_rest(double A, double zeta0, double zeta1, doubl
                                      tldr_error *err)
 {
     CHECK(check_A("ode_from_rest", A, err));
-    if (!isfinite(zeta0) || zeta0 <= 0.0 || zeta0 >= PI)
+    if (!isfinite(zeta0) || zeta0 <= 0.0 || zeta0 >= TLDR_PI)
         return tldr_error_set(err, TLDR_ERR_INVALID,
                               "ode_from_rest: start zeta0 = %g rad must be in (0, pi) (0 is an equilibrium)", zeta0);
-    if (!isfinite(zeta1) || zeta1 < zeta0 || zeta1 > TWO_PI - zeta0)
+    if (!isfinite(zeta1) || zeta1 < zeta0 || zeta1 > TLDR_TWO_PI - zeta0)
         return tldr_error_set(err, TLDR_ERR_INVALID,
                               "ode_from_rest: target zeta1 = %g rad must be in [zeta0, 2 pi - zeta0] = [%g, %g]", zeta1,
-                              zeta0, TWO_PI - zeta0);
+                              zeta0, TLDR_TWO_PI - zeta0);
     if (zeta_dot) {
         /* cos ζ0 − cos ζ1 = 2 sin((ζ0+ζ1)/2) sin((ζ1−ζ0)/2), free of cancellation near ζ1 = ζ0 */
         const double d = 2.0 * sin(0.5 * (zeta0 + zeta1)) * sin(0.5 * (zeta1 - zeta0));
@@ -557,12 +557,12 @@ tldr_status tldr_paper_ode_from_rest(double A, double zeta0, double zeta1, doubl
     }
     if (t_s) {
         double t;
-        if (zeta1 <= PI) {
+        if (zeta1 <= TLDR_PI) {
             CHECK(time_first_half(A, zeta0, zeta1, &t, err));
         } else { /* the orbit is symmetric about ζ = π */
             double t_pi, t_mirror;
-            CHECK(time_first_half(A, zeta0, PI, &t_pi, err));
-            CHECK(time_first_half(A, zeta0, TWO_PI - zeta1, &t_mirror, err));
+            CHECK(time_first_half(A, zeta0, TLDR_PI, &t_pi, err));
+            CHECK(time_first_half(A, zeta0, TLDR_TWO_PI - zeta1, &t_mirror, err));
             t = 2.0 * t_pi - t_mirror;
         }
         *t_s = t;

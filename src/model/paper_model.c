@@ -9,9 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
-#define TWO_PI (2.0 * PI)
 
 enum { MAXK = TLDR_PAPER_MODEL_MAX_RODS, NAME_LEN = 16 };
 enum { NV_MAX = (4 + 2 * MAXK) + 2 * MAXK + (2 * MAXK + 4) }; /* states + controls + outputs */
@@ -408,16 +407,16 @@ tldr_status tldr_paper_model_create(tldr_model *m, const tldr_paper_model_params
     if (!d) return tldr_error_set(err, TLDR_ERR_NOMEM, "paper-model: out of memory");
     d->p = *p;
     const int K = p->K;
-    for (int i = 0; i < K; i++) d->alpha[i] = p->phase + TWO_PI * i / K;
+    for (int i = 0; i < K; i++) d->alpha[i] = p->phase + TLDR_TWO_PI * i / K;
     const double mr = p->mu_rs, ms = p->mu_spole, r = p->r_m, I = p->I;
     if (p->variant == TLDR_PAPER_PRINTED) {
         /* Eq:AandOmegaWFinalWithoutSplitVH as printed: the direct term keeps the prefactor's I⁻¹ (E8), 2π (E5),
          * lever cos ζ / r_m (E7). */
-        d->Pa = (TWO_PI * mr * mr * ms * r * r + (1.0 - mr) * ms / p->m) / I;
-        d->Qa = TWO_PI * mr * (1.0 - ms) / I;
+        d->Pa = (TLDR_TWO_PI * mr * mr * ms * r * r + (1.0 - mr) * ms / p->m) / I;
+        d->Qa = TLDR_TWO_PI * mr * (1.0 - ms) / I;
         d->Pw = mr * ms * r / I;
         d->Qw = (1.0 - ms) / (r * I);
-        d->lev_k = TWO_PI;
+        d->lev_k = TLDR_TWO_PI;
     } else {
         const double B = mr * ms + 1.0 - ms; /* τ_fe = r_m F_s B with the r_m / cos ζ lever (E7) */
         d->Pa = mr * r * r * B / I + (1.0 - mr) * ms / p->m;

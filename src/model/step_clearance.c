@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "core/constants.h"
 
 typedef struct clear_data {
     const tldr_model *inner;
@@ -35,7 +36,7 @@ static tip_jet tip(const clear_data *d, double theta, double l, int i)
         cx = d->x0 + d->r * theta; cx1 = d->r; cx2 = 0;
         cy = d->r; cy1 = 0; cy2 = 0;
     }
-    const double z = theta + d->phase + 2 * 3.14159265358979323846 * i / d->K, rho = d->r + l, s = sin(z), c = cos(z);
+    const double z = theta + d->phase + TLDR_TWO_PI * i / d->K, rho = d->r + l, s = sin(z), c = cos(z);
     tip_jet t;
     t.x = cx - rho * s;
     t.y = cy - rho * c;

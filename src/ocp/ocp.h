@@ -25,7 +25,7 @@
 #define TLDR_OCP_OCP_H
 
 #include "model/model.h"
-#include "solver/nlp.h"
+#include "nlp/nlp.h"
 
 typedef enum tldr_transcription {
     TLDR_TRAPEZOID = 0,
@@ -101,7 +101,6 @@ tldr_status tldr_ocp_nlp(tldr_ocp *ocp, tldr_nlp *nlp, tldr_error *err);
 
 int tldr_ocp_num_phases(const tldr_ocp *ocp);
 tldr_phase *tldr_ocp_phase(tldr_ocp *ocp, int p);
-tldr_transcription tldr_ocp_transcription(const tldr_ocp *ocp);
 
 /* Initial guess for the NLP vector (n values): the phases' straight-line guesses. */
 tldr_status tldr_ocp_initial_guess(tldr_ocp *ocp, double *xnlp, tldr_error *err);

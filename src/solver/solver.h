@@ -6,7 +6,7 @@
 
 #include <stdio.h>
 
-#include "solver/nlp.h"
+#include "nlp/nlp.h"
 
 typedef struct tldr_solver_settings {
     double tol;             /* Ipopt tol (scaled NLP), default 1e-9 */

@@ -9,6 +9,7 @@
 #include "model/consistent.h"
 #include "model/consistent_impact.h"
 #include "tap.h"
+#include "core/constants.h"
 
 static const char *yaml =
     "name: climb-test\n"
@@ -80,7 +81,7 @@ int main(void)
             for (int i = 0; i < cp->K; i++) {
                 x[tldr_consistent_ix_l(cp->K, i)] = cp->l_max;
                 xd[tldr_consistent_ix_l(cp->K, i)] = 0;
-                const double z = x[0] + cp->phase + 2 * 3.14159265358979323846 * i / cp->K;
+                const double z = x[0] + cp->phase + TLDR_TWO_PI * i / cp->K;
                 const double tx = cx - (cp->r + cp->l_max) * sin(z), ty = cy - (cp->r + cp->l_max) * cos(z);
                 want = fmax(want, fmin(tx - cp->x_e, cp->h - ty));
             }

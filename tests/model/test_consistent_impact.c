@@ -12,8 +12,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 #define MAXB (1 + TLDR_CONSISTENT_MAX_RODS)
 
 static double urand(unsigned long long *s, double lo, double hi)
@@ -44,7 +44,7 @@ static void positions(const tldr_consistent_params *p, int edge, double theta, c
         pos[0][1] = p->r;
     }
     for (int i = 0; i < p->K; i++) {
-        double zeta = theta + p->phase + 2.0 * PI * i / p->K, rho = p->rho0 + l[i];
+        double zeta = theta + p->phase + 2.0 * TLDR_PI * i / p->K, rho = p->rho0 + l[i];
         pos[1 + i][0] = pos[0][0] - rho * sin(zeta);
         pos[1 + i][1] = pos[0][1] - rho * cos(zeta);
     }
@@ -237,7 +237,7 @@ static void check_physics(int K, double m_r)
             double m_b = b == 0 ? p.M : p.m_r, dv0 = velE[b][0] - velR[b][0], dv1 = velE[b][1] - velR[b][1];
             loss += 0.5 * m_b * (dv0 * dv0 + dv1 * dv1);
             if (b > 0) {
-                double zeta = x[0] + p.phase + 2.0 * PI * (b - 1) / K;
+                double zeta = x[0] + p.phase + 2.0 * TLDR_PI * (b - 1) / K;
                 work += m_b * (-sin(zeta) * dv0 - cos(zeta) * dv1) * x[2 + K + b - 1];
             }
         }

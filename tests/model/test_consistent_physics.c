@@ -14,8 +14,8 @@
 #include <string.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include "core/constants.h"
 
-#define PI_D 3.14159265358979323846
 
 typedef struct sim {
     const tldr_model *m;
@@ -255,7 +255,7 @@ static int lever_root(sunrealtype t, N_Vector Y, sunrealtype *g, void *ud)
     (void)t;
     lever *L = ud;
     g[0] = N_VGetArrayPointer(Y)[0] - L->target;
-    g[1] = N_VGetArrayPointer(Y)[0] - 2.0 * PI_D;
+    g[1] = N_VGetArrayPointer(Y)[0] - 2.0 * TLDR_PI;
     return 0;
 }
 
@@ -283,7 +283,7 @@ static void lever_test(void)
     SUNContext_Create(NULL, &sctx);
     N_Vector Y = N_VNew_Serial(4, sctx);
     double *yv = N_VGetArrayPointer(Y);
-    yv[0] = PI_D + dz; yv[1] = yv[2] = yv[3] = 0.0;
+    yv[0] = TLDR_PI + dz; yv[1] = yv[2] = yv[3] = 0.0;
     void *cv = CVodeCreate(CV_ADAMS, sctx);
     SUNMatrix A = SUNDenseMatrix(4, 4, sctx);
     SUNLinearSolver LS = SUNLinSol_Dense(Y, A, sctx);

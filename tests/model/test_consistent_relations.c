@@ -5,6 +5,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include "core/constants.h"
 
 #define NMAX 256
 
@@ -206,7 +207,7 @@ static void edge_relations(void)
     c->x[0] = th_e + phi0 - phi;
     for (int i = 0; i < 4; i++) {
         c->x[2 + i] = 0.02 * (i + 1);
-        s += (c->p.rho0 + c->x[2 + i]) * sin(c->x[0] + c->p.phase + 2 * 3.14159265358979323846 * i / 4);
+        s += (c->p.rho0 + c->x[2 + i]) * sin(c->x[0] + c->p.phase + TLDR_TWO_PI * i / 4);
     }
     tap_close(out(c, "x_cm") - c->p.x_e, -r * sin(phi) - 0.3 / mtot * s, 1e-12,
               "CoG over edge: x_cm - x_e = -r sin phi - (m_r/m_tot) sum rho_i sin zeta_i");
@@ -290,7 +291,7 @@ static void plain_functions(void)
     double V = p->M * p->g * p->r, mx = p->M * (p->x0 + p->r * 0.7), my = p->M * p->r;
     for (int i = 0; i < 3; i++) {
         c->x[2 + i] = 0.03 * i;
-        double z = 0.7 + 2 * 3.14159265358979323846 * i / 3, rho = p->rho0 + c->x[2 + i];
+        double z = 0.7 + TLDR_TWO_PI * i / 3, rho = p->rho0 + c->x[2 + i];
         V += p->m_r * p->g * (p->r - rho * cos(z));
         mx += p->m_r * (p->x0 + p->r * 0.7 - rho * sin(z));
         my += p->m_r * (p->r - rho * cos(z));

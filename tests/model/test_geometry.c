@@ -7,8 +7,8 @@
 #include <string.h>
 
 #include "tap.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 
 /* A value model.md quotes to a few digits: passes when `got` rounds to the quoted digits (within half a unit of the
  * last quoted digit) AND agrees to 1e-9 relative with `precise`, an independent high-precision evaluation (mpmath,
@@ -30,14 +30,14 @@ int main(void)
     double v = 0.0;
 
     /* l(30°) = r (sec 30° − 1) */
-    tap_ok(tldr_geo_extension(&g, PI / 6.0, &v, &err) == TLDR_OK, "extension at 30 deg succeeds");
+    tap_ok(tldr_geo_extension(&g, TLDR_PI / 6.0, &v, &err) == TLDR_OK, "extension at 30 deg succeeds");
     pin(v, "0.0618802", 0.061880215351700612, "l(30 deg) [m]");
 
     /* Reach ζ_max = arccos(0.8) */
     double zmax = 0.0;
     tap_ok(tldr_geo_reach(&g, &zmax, &err) == TLDR_OK, "reach succeeds");
     pin(zmax, "0.6435011", 0.64350110879328439, "zeta_max [rad]");
-    pin(zmax * 180.0 / PI, "36.8699", 36.869897645844021, "zeta_max [deg]");
+    pin(zmax * 180.0 / TLDR_PI, "36.8699", 36.869897645844021, "zeta_max [deg]");
     tap_close(tan(zmax), 0.75, 1e-12, "tan zeta_max (tip 0.30 m behind the centre)");
 
     /* Inverse: ζ(l_max) = ζ_max, and round trip at several angles */
@@ -70,7 +70,7 @@ int main(void)
     pin(v, "2.6666667", 2.6666666666666667, "zeta_dot_geo(zeta_max) per unit l_dot [1/m]");
     const double deg[3] = {10.0, 20.0, 30.0}, want[3] = {1.396, 0.645, 0.375}; /* §3(b), 3 digits quoted */
     for (int i = 0; i < 3; i++) {
-        tldr_geo_rate_limit(&g, deg[i] * PI / 180.0, 0.1, &v, &err);
+        tldr_geo_rate_limit(&g, deg[i] * TLDR_PI / 180.0, 0.1, &v, &err);
         tap_close(v, want[i], 5e-3, "zeta_dot_geo(%g deg) for l_dot = 0.1 m/s (model.md quotes 3 digits)", deg[i]);
     }
 
@@ -113,7 +113,7 @@ int main(void)
     }
 
     /* Domain errors are reported with a message, never silent */
-    tap_ok(tldr_geo_extension(&g, PI / 2.0, &v, &err) == TLDR_ERR_INVALID && strstr(err.msg, "zeta"),
+    tap_ok(tldr_geo_extension(&g, TLDR_PI / 2.0, &v, &err) == TLDR_ERR_INVALID && strstr(err.msg, "zeta"),
            "extension at pi/2 rejected: %s", err.msg);
     tap_ok(tldr_geo_extension(&g, -2.0, &v, &err) == TLDR_ERR_INVALID, "extension at -2 rad rejected");
     tap_ok(tldr_geo_extension(&g, NAN, &v, &err) == TLDR_ERR_INVALID, "extension at NaN rejected");

@@ -10,8 +10,8 @@
 
 #include "model/geometry.h"
 #include "tap.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 
 static tldr_error err;
 
@@ -97,7 +97,7 @@ static double crossing_deg(double A, double ldot, const tldr_geometry *g, double
         if (sep < geo) lo = mid;
         else hi = mid;
     }
-    return 0.5 * (lo + hi) * 180.0 / PI;
+    return 0.5 * (lo + hi) * 180.0 / TLDR_PI;
 }
 
 static void test_pushing(void)
@@ -178,7 +178,7 @@ static void test_pushing(void)
         double av = -1.0;
         tldr_paper_a_vertical(&p, 0.0, 245.25, &av, &err);
         tap_ok(fabs(av) < 1e-12, "Eq:Avertial zero at F = m g");
-        tldr_paper_a_vertical(&p, PI / 3.0, 600.0, &av, &err);
+        tldr_paper_a_vertical(&p, TLDR_PI / 3.0, 600.0, &av, &err);
         tap_close(av, 0.5 * 600.0 / 25.0 - 9.81, 1e-13, "Eq:Avertial at 60 deg, 600 N");
     }
     /* Intermediate equations agree with the text */
@@ -216,11 +216,11 @@ static void test_units(void)
     tldr_paper_no_slip(&p, TLDR_PAPER_PRINTED, z, F, &am, &err);
     tldr_paper_no_slip(&q, TLDR_PAPER_PRINTED, z, Fcm, &ac, &err);
     tap_close(ac.a_h, 100.0 * am.a_h, 1e-12, "printed no-slip a is dimensionally fine (E5 is kinematic)");
-    tap_close(am.a_h / (p.r_m * am.omega_dot), 2.0 * PI, 1e-14, "printed no-slip a / (r omega_dot) = 2 pi (E5)");
+    tap_close(am.a_h / (p.r_m * am.omega_dot), 2.0 * TLDR_PI, 1e-14, "printed no-slip a / (r omega_dot) = 2 pi (E5)");
     /* E6: the printed leverage a_h does not scale like an acceleration; the corrected one does */
     for (int v = 0; v < 2; v++) {
-        tldr_paper_leverage(&p, (tldr_paper_variant)v, 1.2 * PI, &am, &err);
-        tldr_paper_leverage(&q, (tldr_paper_variant)v, 1.2 * PI, &ac, &err);
+        tldr_paper_leverage(&p, (tldr_paper_variant)v, 1.2 * TLDR_PI, &am, &err);
+        tldr_paper_leverage(&q, (tldr_paper_variant)v, 1.2 * TLDR_PI, &ac, &err);
         double ratio = ac.a_h / (100.0 * am.a_h);
         if (v == TLDR_PAPER_CORRECTED) tap_close(ratio, 1.0, 1e-12, "corrected leverage a_h scales like m/s^2");
         else tap_ok(fabs(ratio - 1.0) > 1e-3, "printed leverage a_h is unit-dependent (ratio %.4g, E6)", ratio);
@@ -235,7 +235,7 @@ static void test_leverage(void)
     tldr_paper_accel a;
     double mu = 0.0;
 
-    tap_ok(tldr_paper_leverage(&p, TLDR_PAPER_PRINTED, 1.5 * PI, &a, &err) == TLDR_OK, "leverage evaluates");
+    tap_ok(tldr_paper_leverage(&p, TLDR_PAPER_PRINTED, 1.5 * TLDR_PI, &a, &err) == TLDR_OK, "leverage evaluates");
     pin(a.omega_dot, "0.551813", 0.5518125, "Eq:AandOmegaWFinalLeverage omega_dot at 3pi/2 [rad/s^2]");
     tap_ok(a.a_v == 0.0, "leverage a_v = 0");
     /* ω̇ > 0 on (π, 2π) for every μ_rs in [0, 1] (the paper's torque claim, E13 reading) */
@@ -243,7 +243,7 @@ static void test_leverage(void)
     for (int im = 0; im <= 10; im++)
         for (int iz = 1; iz < 100; iz++) {
             p.mu_rs = im / 10.0;
-            tldr_paper_leverage(&p, TLDR_PAPER_PRINTED, PI + PI * iz / 100.0, &a, &err);
+            tldr_paper_leverage(&p, TLDR_PAPER_PRINTED, TLDR_PI + TLDR_PI * iz / 100.0, &a, &err);
             if (!(a.omega_dot > 0.0)) all_pos = 0;
         }
     tap_ok(all_pos, "leverage omega_dot > 0 on (pi, 2pi) for mu_rs in [0, 1]");
@@ -259,7 +259,7 @@ static void test_leverage(void)
 
     /* Eq:testPotiveA at ζ = π: bisection, the correct root, the printed closed form, the corrected version */
     p = tldr_paper_params_default();
-    tap_ok(tldr_paper_mu_min_bisect(&p, TLDR_PAPER_PRINTED, PI, &mu, &err) == TLDR_OK, "bisection succeeds");
+    tap_ok(tldr_paper_mu_min_bisect(&p, TLDR_PAPER_PRINTED, TLDR_PI, &mu, &err) == TLDR_OK, "bisection succeeds");
     pin(mu, "0.0112466", 0.011246615352606868, "mu_min by bisection on Eq:testPotiveA (SI)");
     double mu_c = 0.0;
     tldr_paper_mu_min_closed(&p, TLDR_PAPER_PRINTED, &mu_c, &err);
@@ -269,43 +269,43 @@ static void test_leverage(void)
     tap_ok(mu > 1.0, "(u-18) printed value %.4f > 1 cannot be a minimum friction", mu);
     {
         /* the printed form with −√ instead of +√ (model.md §3a: −0.011137) */
-        double k = 2.0 * PI * p.m / p.I;
+        double k = 2.0 * TLDR_PI * p.m / p.I;
         double rad = ((k * p.r_c) * (k * p.r_c) + 2 * k * p.r_c + 4 * k * p.r_m + 1) / (k * k);
         tap_close((k * (-sqrt(rad) + p.r_c) + 1.0) / (2.0 * k * p.r_m), -0.011137, 1e-4,
                   "(u-18) with -sqrt gives a negative number (model.md quotes 5 digits)");
     }
-    tldr_paper_mu_min_bisect(&p, TLDR_PAPER_CORRECTED, PI, &mu, &err);
+    tldr_paper_mu_min_bisect(&p, TLDR_PAPER_CORRECTED, TLDR_PI, &mu, &err);
     pin(mu, "0.160687", 0.16068689778049822, "mu_min dimensionally corrected (bisection)");
     tldr_paper_mu_min_closed(&p, TLDR_PAPER_CORRECTED, &mu_c, &err);
     pin(mu_c, "0.160687", 0.16068689778049822, "mu_min dimensionally corrected (closed form)");
     /* unit dependence of the printed inequality (E6) */
     tldr_paper_params q = to_cm(p);
-    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, PI, &mu, &err);
+    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, TLDR_PI, &mu, &err);
     pin(mu, "0.607968", 0.60796754739475994, "printed mu_min with lengths in cm (E6 unit dependence)");
-    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, PI, &mu, &err);
+    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, TLDR_PI, &mu, &err);
     pin(mu, "0.160687", 0.16068689778049822, "corrected mu_min identical in cm");
     /* with the lever point mass included in I */
     q = p;
     q.I += p.m_lever * p.r_c * p.r_c;
-    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, PI, &mu, &err);
+    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, TLDR_PI, &mu, &err);
     pin(mu, "0.011812", 0.011812200462658259, "printed mu_min with I + m_lever r_c^2");
-    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, PI, &mu, &err);
+    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_CORRECTED, TLDR_PI, &mu, &err);
     pin(mu, "0.167945", 0.16794516568782341, "corrected mu_min with I + m_lever r_c^2");
     /* m_lever cancels out of Eq:testPotiveA */
     q = p;
     q.m_lever = 7.0;
-    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, PI, &mu, &err);
+    tldr_paper_mu_min_bisect(&q, TLDR_PAPER_PRINTED, TLDR_PI, &mu, &err);
     pin(mu, "0.0112466", 0.011246615352606868, "mu_min independent of m_lever");
     /* ζ = π is the worst case on (π, 2π) for both variants; for ζ ∈ [3π/2, 2π) μ = 0 suffices */
     for (int v = 0; v < 2; v++) {
         double at_pi = 0.0, worst = 0.0;
-        tldr_paper_mu_min_bisect(&p, (tldr_paper_variant)v, PI, &at_pi, &err);
+        tldr_paper_mu_min_bisect(&p, (tldr_paper_variant)v, TLDR_PI, &at_pi, &err);
         int zero_ok = 1;
         for (int i = 1; i < 2000; i++) {
-            double z = PI + PI * i / 2000.0;
+            double z = TLDR_PI + TLDR_PI * i / 2000.0;
             tldr_paper_mu_min_bisect(&p, (tldr_paper_variant)v, z, &mu, &err);
             worst = fmax(worst, mu);
-            if (z > 1.5 * PI + 1e-9 && mu != 0.0) zero_ok = 0; /* cos(3π/2) rounds to −1.8e-16 */
+            if (z > 1.5 * TLDR_PI + 1e-9 && mu != 0.0) zero_ok = 0; /* cos(3π/2) rounds to −1.8e-16 */
         }
         tap_ok(worst <= at_pi, "%s: sup of mu_min over (pi, 2pi) = %.7f <= value at pi %.7f",
                v ? "corrected" : "printed", worst, at_pi);
@@ -316,7 +316,7 @@ static void test_leverage(void)
     {
         int u17 = 1, y0 = 1;
         for (int i = 1; i < 1000; i++) {
-            double z = PI + PI * i / 1000.0, m1 = 0.0, m0 = 0.0;
+            double z = TLDR_PI + TLDR_PI * i / 1000.0, m1 = 0.0, m0 = 0.0;
             tldr_paper_test_positive_a(&p, TLDR_PAPER_PRINTED, z, 1.0, &m1, &err);
             tldr_paper_test_positive_a(&p, TLDR_PAPER_PRINTED, z, 0.0, &m0, &err);
             if (m1 < 0.0) u17 = 0;
@@ -327,7 +327,7 @@ static void test_leverage(void)
         int fw = -1;
         tldr_paper_params z0 = p;
         z0.mu_rs = 0.0;
-        tldr_paper_leverage_forward(&z0, TLDR_PAPER_PRINTED, 1.2 * PI, &fw, &err);
+        tldr_paper_leverage_forward(&z0, TLDR_PAPER_PRINTED, 1.2 * TLDR_PI, &fw, &err);
         tap_ok(fw == 0, "Eq:evaluatePositiveALeverage: mu_rs = 0 at 1.2 pi rolls backward");
     }
 }
@@ -372,7 +372,7 @@ static void test_ode(void)
     tap_close(ta * sqrt(10.0), tb * sqrt(0.15), 1e-13, "time x sqrt(A) is the same for A = 10 and 0.15");
 
     /* §3(b) separatrix table */
-    const double sep_z[3] = {zmax, PI / 2.0, PI};
+    const double sep_z[3] = {zmax, TLDR_PI / 2.0, TLDR_PI};
     const char *sep10_q[3] = {"2.000000", "4.472136", "6.324555"}, *sep015_q[3] = {"0.244949", "0.547723", "0.774597"};
     const double sep10[3] = {2.0, 4.4721359549995794, 6.3245553203367587};      /* 2√10 √0.1, √20, 2√10 */
     const double sep015[3] = {0.24494897427831781, 0.54772255750516612, 0.77459666924148338}; /* √0.06, √0.3, √0.6 */
@@ -412,8 +412,8 @@ static void test_ode(void)
     tldr_paper_elliptic_f(0.7, 0.0, &F, &err);
     tap_close(F, 0.7, 1e-15, "F(phi | 0) = phi");
     tldr_paper_elliptic_f(1.2, 1.0, &F, &err);
-    tap_close(F, log(tan(PI / 4 + 0.6)), 1e-14, "F(phi | 1) = ln tan(pi/4 + phi/2)");
-    tldr_paper_elliptic_f(PI / 2, 0.5, &F, &err);
+    tap_close(F, log(tan(TLDR_PI / 4 + 0.6)), 1e-14, "F(phi | 1) = ln tan(pi/4 + phi/2)");
+    tldr_paper_elliptic_f(TLDR_PI / 2, 0.5, &F, &err);
     tap_close(F, 1.854074677301372, 1e-14, "K(m = 1/2) = 1.854074677301372");
 }
 
@@ -422,7 +422,7 @@ static void test_domain(void)
     tldr_paper_params p = tldr_paper_params_default();
     tldr_paper_accel a;
     double x = 0.0;
-    tap_ok(tldr_paper_with_slip(&p, PI / 2.0, 50.0, &a, &err) == TLDR_ERR_INVALID, "with slip at pi/2 rejected: %s",
+    tap_ok(tldr_paper_with_slip(&p, TLDR_PI / 2.0, 50.0, &a, &err) == TLDR_ERR_INVALID, "with slip at pi/2 rejected: %s",
            err.msg);
     tap_ok(tldr_paper_final(&p, TLDR_PAPER_CORRECTED, 2.0, 50.0, &a, &err) == TLDR_ERR_INVALID,
            "corrected final beyond pi/2 rejected: %s", err.msg);
@@ -443,7 +443,7 @@ static void test_domain(void)
     bad = p;
     bad.r_c = 0.0;
     bad.m = 1e6;
-    tap_ok(tldr_paper_mu_min_bisect(&bad, TLDR_PAPER_CORRECTED, PI, &x, &err) == TLDR_ERR_INFEASIBLE,
+    tap_ok(tldr_paper_mu_min_bisect(&bad, TLDR_PAPER_CORRECTED, TLDR_PI, &x, &err) == TLDR_ERR_INFEASIBLE,
            "r_c = 0: no forward leverage for any mu in [0, 1] (infeasible): %s", err.msg);
 }
 

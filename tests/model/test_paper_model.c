@@ -13,8 +13,8 @@
 #include "model/paper.h"
 #include "tap.h"
 #include "fd_tally.h"
+#include "core/constants.h"
 
-#define PI 3.14159265358979323846
 
 static const char *vname(tldr_paper_variant v) { return v == TLDR_PAPER_PRINTED ? "printed" : "corrected"; }
 
@@ -216,7 +216,7 @@ static void check_pinned(void)
     p.rho0 = 0.8;
     for (int v = 0; v < 2; v++) {
         p.variant = (tldr_paper_variant)v;
-        if (eval_one(&p, 1.5 * PI, 0.1, 0.0, &o))
+        if (eval_one(&p, 1.5 * TLDR_PI, 0.1, 0.0, &o))
             tap_close(o.omega_dot, 0.5518125, 1e-9, "%s leverage omega_dot at zeta = 3pi/2, r_c = 0.9 m",
                       vname(p.variant));
         else
@@ -243,7 +243,7 @@ static void check_assembly(void)
     double w = 0, a = 0, vr = 0, gmax = 0;
     for (int i = 0; i < K; i++) {
         one_rod o;
-        double zeta = x[0] + p.phase + 2.0 * PI * i / K;
+        double zeta = x[0] + p.phase + 2.0 * TLDR_PI * i / K;
         if (!eval_one(&p, zeta, x[tldr_paper_model_ix_l(K, i)], u[tldr_paper_model_iu_F(K, i)], &o)) continue;
         w += o.omega_dot;
         a += o.a_h;

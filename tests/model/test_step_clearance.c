@@ -8,6 +8,7 @@
 #include "model/consistent_implicit.h"
 #include "model/step_clearance.h"
 #include "tap.h"
+#include "core/constants.h"
 
 static double urand(unsigned long long *s, double lo, double hi)
 {
@@ -62,7 +63,7 @@ int main(void)
                 cy = p.r;
             }
             for (int i = 0; i < p.K; i++) {
-                const double z = x[0] + p.phase + 2 * 3.14159265358979323846 * i / p.K, rho = p.r + x[tldr_consistent_ix_l(p.K, i)];
+                const double z = x[0] + p.phase + TLDR_TWO_PI * i / p.K, rho = p.r + x[tldr_consistent_ix_l(p.K, i)];
                 const double tx = cx - rho * sin(z), ty = cy - rho * cos(z);
                 const double v = y[m.nx + inner.nc + i];
                 worst_val = fmax(worst_val, fabs(v - tldr_step_clearance_of(tx, ty, p.x_e, p.h, delta)));

@@ -3,8 +3,8 @@
 #include "problems.h"
 
 #include <math.h>
+#include "core/constants.h"
 
-static const double PI = 3.14159265358979323846;
 
 static void fix_initial(tldr_phase *ph, int i, double v) { ph->x0_lo[i] = ph->x0_hi[i] = v; }
 static void fix_final(tldr_phase *ph, int i, double v) { ph->xf_lo[i] = ph->xf_hi[i] = v; }
@@ -99,9 +99,9 @@ tldr_status prob_brachistochrone(tldr_ocp *o, int N, void *ctx, tldr_error *err)
     fix_final(ph, 1, BRACH_TARGET_M);
     /* The optimal heading runs from 0 (straight down) to theta_f/2 ~ 1.2 rad; keep the bounds loose so that no
      * bound is active, not even at t = 0. */
-    ph->u_lo[0] = -PI / 2;
-    ph->u_hi[0] = PI / 2;
-    ph->u_guess[0] = PI / 4;
+    ph->u_lo[0] = -TLDR_PI / 2;
+    ph->u_hi[0] = TLDR_PI / 2;
+    ph->u_guess[0] = TLDR_PI / 4;
     ph->x_guessf[2] = sqrt(2 * BRACH_G * BRACH_TARGET_M); /* energy: v = sqrt(2 g y) */
     ph->mayer_duration = 1.0;
     return TLDR_OK;
@@ -112,7 +112,7 @@ double cycloid_time(double x_m, double y_m, double g, double *theta_rad, double 
     if (!(x_m > 0) || !(y_m > 0) || !(g > 0)) return NAN;
     /* h(th) = (th - sin th) / (1 - cos th) rises monotonically from 0 (th -> 0+) to +inf (th -> 2 pi-) */
     const double ratio = x_m / y_m;
-    double lo = 1e-9, hi = 2 * PI - 1e-9;
+    double lo = 1e-9, hi = 2 * TLDR_PI - 1e-9;
     while (hi - lo > 1e-12) {
         const double mid = 0.5 * (lo + hi);
         if ((mid - sin(mid)) / (1 - cos(mid)) < ratio) lo = mid;

@@ -5,8 +5,8 @@
  * Derivatives are exact: the constraint Jacobian and the Hessian of the Lagrangian
  * sigma * f + lambda . g in triplet form (Hessian: lower triangle, row >= col), structure fixed at setup.
  * Infinite bounds are +-INFINITY (mapped to Ipopt's +-1e19 by the glue). */
-#ifndef TLDR_SOLVER_NLP_H
-#define TLDR_SOLVER_NLP_H
+#ifndef TLDR_NLP_NLP_H
+#define TLDR_NLP_NLP_H
 
 #include "core/status.h"
 

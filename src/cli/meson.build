@@ -1,1 +1,0 @@
-tldropt_exe = executable('tldropt', 'main.c', dependencies : [app_dep], install : true)
