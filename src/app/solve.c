@@ -1,183 +1,78 @@
-#include "app/solve.h"
+/* `tldropt solve`: problem file -> task -> pipeline -> result files, and the lines a user reads. */
+#include "app/app.h"
 
 #include <math.h>
-#include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 
-#include "app/refine.h"
-#include "app/rod_geometry.h"
-#include "app/solve_scheduled.h"
-#include "app/task.h"
-#include "solver/homotopy.h"
+#include "app/results.h"
+#include "io/problem.h"
+#include "pipeline/pipeline.h"
+#include "task/objective.h"
 
-tldr_status tldr_task_add_relaxed(tldr_solve_report *rep, int phase, int out, double scale, tldr_error *err)
+/* The closing lines: the optimum, the final mesh, how it holds between the points, where the files went. */
+static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_result *res, const char *dir)
 {
-    if (rep->nrelaxed >= TLDR_MAX_RELAXED)
-        return tldr_error_set(err, TLDR_ERR_INVALID, "task: more than %d relaxed outputs", TLDR_MAX_RELAXED);
-    rep->relaxed[rep->nrelaxed++] = (tldr_relaxed_output){phase, out, scale};
-    return TLDR_OK;
+    if (!out) return;
+    const tldr_solution *s = &res->final.solution;
+    const tldr_solve_record *rec = &res->record;
+    const char *unit = tldr_task_objective_unit(t);
+    fprintf(out, "%s: %s, objective %.9g %s", t->info.name, rec->last.status_name, s->objective, unit);
+    if (t->objective->kind == TLDR_OBJ_MIN_TIME)
+        fprintf(out, " (final time %.6f s + regularisation %.3g s)", s->final_time_s, s->objective - s->final_time_s);
+    else fprintf(out, ", final time %.6f s", s->final_time_s);
+    fprintf(out, ", %d iterations, %.3f s in Ipopt (%d intervals over %d phase%s, %s)\n", rec->iterations,
+            rec->solve_seconds, tldr_solution_intervals(s), s->nphases, s->nphases == 1 ? "" : "s",
+            t->info.transcription);
+    const tldr_refine_record *rr = &rec->refine;
+    if (rr->npasses)
+        fprintf(out, "mesh refined %d times: %d -> %d intervals, objective %.9g -> %.9g\n", rr->npasses,
+                rr->intervals[0], rr->intervals[rr->npasses], rr->objective[0], rr->objective[rr->npasses]);
+    const double tol = t->solve.refine_tol;
+    fprintf(out, "between the points (%d samples per interval): worst violation %.2g of scale%s%s%s\n",
+            t->solve.check_samples, rr->final.worst, rr->final.worst > 0 ? ", " : "",
+            rr->final.worst > 0 ? rr->final.what : "",
+            tol > 0 && rr->final.worst > tol && t->solve.refine_passes == 0
+                ? " (transcription.refine_passes > 0 refines the mesh until it is below refine_tol)" : "");
+    fprintf(out, "wrote %s/ (schedule.csv, summary.json, SVG plots)\n", dir);
 }
 
-tldr_status tldr_app_build_task_meshed(const tldr_problem *p, const tldr_phase_mesh *meshes, int nmeshes,
-                                       tldr_solve_report *rep, tldr_error *err)
+tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, tldr_error *err)
 {
-    memset(rep, 0, sizeof *rep);
-    tldr_ocp_settings os;
-    tldr_ocp_settings_default(&os);
-    os.transcription = p->transcription.method == TLDR_TRANS_HERMITE_SIMPSON ? TLDR_HERMITE_SIMPSON : TLDR_TRAPEZOID;
-    tldr_status st = tldr_ocp_create(&rep->ocp, &os, err);
+    tldr_problem p;
+    tldr_status st = tldr_problem_load(path, &p, err);
     if (st != TLDR_OK) return st;
-    switch (p->task.type) {
-    case TLDR_TASK_CLIMB: st = tldr_task_climb(p, rep, err); break;
-    case TLDR_TASK_ROLL:
-        if (p->model == TLDR_MODEL_CONSISTENT && p->contact.sequencing == TLDR_SEQ_SCHEDULED) {
-            int entry[TLDR_MAX_SCHEDULE], n = p->contact.schedule_len;
-            if (p->contact.schedule_given) memcpy(entry, p->contact.schedule, sizeof entry);
-            else st = tldr_schedule_derive(p, entry, &n, err);
-            if (st == TLDR_OK) st = tldr_task_roll_scheduled(p, entry, n, rep, err);
-        } else if (p->model == TLDR_MODEL_CONSISTENT) st = tldr_task_roll_rods(p, rep, err);
-        else if (p->model == TLDR_MODEL_IDEAL_PUSH) st = tldr_task_roll_ideal_push(p, rep, err);
-        else st = tldr_task_roll_paper(p, rep, err);
-        break;
-    default:
-        return tldr_error_set(err, TLDR_ERR_INPUT, "%s: unknown task", p->source_path);
-    }
-    if (st != TLDR_OK) return st;
-    for (int k = 0; k < nmeshes && k < tldr_ocp_num_phases(rep->ocp); k++)
-        if ((st = tldr_ocp_set_mesh(rep->ocp, k, meshes[k].intervals, meshes[k].frac, err)) != TLDR_OK) return st;
-    return tldr_ocp_build(rep->ocp, err);
-}
+    char dir[4096];
+    if (opt && opt->outdir) snprintf(dir, sizeof dir, "%s", opt->outdir);
+    else snprintf(dir, sizeof dir, "results/%s", p.name);
+    FILE *log = opt ? opt->log : NULL;
 
-tldr_status tldr_app_build_task(const tldr_problem *p, tldr_solve_report *rep, tldr_error *err)
-{
-    return tldr_app_build_task_meshed(p, NULL, 0, rep, err);
-}
-
-tldr_status tldr_app_set_relaxation(void *ctx, double eps, tldr_nlp *nlp, tldr_error *err)
-{
-    tldr_solve_report *rep = ctx;
-    for (int k = 0; k < rep->nrelaxed; k++) {
-        const tldr_relaxed_output *ro = &rep->relaxed[k];
-        tldr_ocp_phase(rep->ocp, ro->phase)->c_hi[ro->output] = eps * ro->scale;
-    }
-    return tldr_ocp_nlp(rep->ocp, nlp, err);
-}
-
-
-/* Rod tips over the step top are not contacts of the model (its gaps are to the lower ground): a schedule that puts
- * a tip inside the step could not be executed. Sampled like the between-points check; a warning, with the numbers. */
-static tldr_status check_step(tldr_solve_report *rep, tldr_error *err)
-{
-    tldr_step_intrusion si;
-    tldr_status st = tldr_rod_step_intrusion(rep, 10, &si, err);
-    if (st != TLDR_OK) return st;
-    rep->step_intrusion_m = si.depth_m;
-    rep->step_intrusion_rod = si.rod;
-    rep->step_intrusion_t_s = si.t_s;
-    if (si.depth_m > 1e-6) {
-        size_t n = strlen(rep->warnings);
-        snprintf(rep->warnings + n, sizeof rep->warnings - n,
-                 "%srod %d's tip goes %.3g mm into the step at t = %.4g s: the model has no contact with the step's "
-                 "top or face, so this schedule cannot be executed as planned",
-                 n ? "; " : "", si.rod, 1e3 * si.depth_m, si.t_s);
-    }
-    return TLDR_OK;
-}
-
-void tldr_app_solver_settings(const tldr_problem *p, const tldr_solve_options *opt, tldr_solver_settings *ss)
-{
-    tldr_solver_settings_default(ss);
-    ss->tol = p->solver.tol;
-    ss->max_iter = p->solver.max_iter;
-    ss->print_level = p->solver.print_level;
-    ss->max_cpu_time_s = p->solver.max_cpu_time_s;
-    ss->limited_memory = p->solver.hessian == TLDR_HESS_LIMITED_MEMORY;
-    ss->derivative_test = p->solver.derivative_test;
-    ss->progress = opt ? opt->progress : NULL;
-}
-
-/* Scheduled contact mode, or the implicit one warm-started from it (app/solve_scheduled.h). The warm-started
- * implicit solve goes through tldr_app_solve (with warm_start none), which checks and refines it; a purely scheduled
- * solution is checked between the points here. */
-static tldr_status solve_scheduled(const tldr_problem *p, const tldr_solve_options *opt, tldr_solve_report *rep,
-                                   tldr_error *err)
-{
-    tldr_scheduled_report sr;
-    memset(&sr, 0, sizeof sr);
-    tldr_status st = tldr_app_solve_scheduled_report(p, opt, rep, &sr, err);
-    if (st == TLDR_OK && p->contact.sequencing == TLDR_SEQ_SCHEDULED) { /* check and refine as tldr_app_solve does */
-        tldr_solver_settings ss;
-        tldr_app_solver_settings(p, opt, &ss);
-        tldr_duals none;
-        memset(&none, 0, sizeof none);
-        st = tldr_app_refine_mesh(p, &ss, &none, rep, err);
-        tldr_duals_free(&none);
-    }
-    rep->has_sched = 1;
-    rep->sched = sr;
-    return st;
-}
-
-tldr_status tldr_app_solve(const tldr_problem *p, const tldr_solve_options *opt, tldr_solve_report *rep,
-                           tldr_error *err)
-{
-    if (p->task.type == TLDR_TASK_ROLL && p->model == TLDR_MODEL_CONSISTENT &&
-        (p->contact.sequencing == TLDR_SEQ_SCHEDULED || p->contact.warm_start == TLDR_WARM_SCHEDULED))
-        return solve_scheduled(p, opt, rep, err);
-    tldr_status st = tldr_app_build_task(p, rep, err);
-    if (st != TLDR_OK) return st;
-    tldr_nlp nlp;
-    if (rep->nsteps) st = tldr_app_set_relaxation(rep, rep->eps[0], &nlp, err);
-    else st = tldr_ocp_nlp(rep->ocp, &nlp, err);
-    if (st != TLDR_OK) return st;
-    rep->n_variables = nlp.n;
-    rep->n_constraints = nlp.m;
-    double *x = malloc(sizeof(double) * (size_t)(3 * nlp.n + nlp.m));
-    if (!x) return tldr_error_set(err, TLDR_ERR_NOMEM, "solve: out of memory for %d variables", nlp.n);
-    double *zl = x + nlp.n, *zu = zl + nlp.n, *lam = zu + nlp.n; /* the final multipliers, for mesh refinement */
-    if (opt && opt->initial_guess) st = tldr_ocp_guess_from(rep->ocp, opt->initial_guess, x, err);
-    else st = tldr_ocp_initial_guess(rep->ocp, x, err);
-    if (st != TLDR_OK) { free(x); return st; }
-
-    tldr_solver_settings ss;
-    tldr_app_solver_settings(p, opt, &ss);
-    if (rep->nsteps) {
-        tldr_homotopy_result hr;
-        st = tldr_solver_homotopy_duals(rep->eps, rep->nsteps, tldr_app_set_relaxation, rep, &ss, x, lam, zl, zu, &hr, err);
-        rep->solver = hr.last;
-        rep->solver.iterations = hr.total_iterations;
-        rep->solver.solve_seconds = hr.total_seconds;
-        for (int k = 0; k < rep->nsteps; k++) rep->step_iterations[k] = hr.iterations[k];
-    } else {
-        st = tldr_solver_solve(&nlp, &ss, x, lam, zl, zu, &rep->solver, err);
-    }
+    tldr_task *t = NULL;
+    if ((st = tldr_task_build(&t, &p, err)) != TLDR_OK) return st;
+    tldr_pipeline_settings ps;
+    tldr_pipeline_settings_default(&ps);
+    ps.progress = opt && opt->progress ? log : NULL;
+    tldr_pipeline_result res;
+    st = tldr_pipeline_run(t, &ps, &res, err);
+    if (log && res.findings.warnings[0]) fprintf(log, "tldropt: warning: %s: %s\n", t->info.name, res.findings.warnings);
+    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, err);
     if (st == TLDR_OK) {
-        st = tldr_ocp_extract(rep->ocp, x, &rep->solution, err);
-        rep->solved = st == TLDR_OK;
-        tldr_duals duals;
-        memset(&duals, 0, sizeof duals);
-        if (st == TLDR_OK) st = tldr_ocp_duals_extract(rep->ocp, lam, zl, zu, &duals, err);
-        if (st == TLDR_OK) st = tldr_app_refine_mesh(p, &ss, &duals, rep, err);
-        tldr_duals_free(&duals);
-        if (st == TLDR_OK) st = check_step(rep, err);
-    } else if (st == TLDR_ERR_NOT_CONVERGED && p->task.type == TLDR_TASK_CLIMB) {
-        tldr_task_climb_hint(p, err);
+        if (log && res.record.last.outcome == TLDR_SOLVED_ACCEPTABLE)
+            fprintf(log, "tldropt: warning: %s: converged only to the acceptable tolerance\n", t->info.name);
+        print_outcome(opt ? opt->out : NULL, t, &res, dir);
+    } else if (err && (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
+        const size_t n = strlen(err->msg);
+        snprintf(err->msg + n, sizeof err->msg - n, " (%s: nothing written)", t->info.name);
     }
-    free(x);
+    tldr_pipeline_result_free(&res);
+    tldr_task_free(t);
     return st;
 }
 
-void tldr_solve_report_free(tldr_solve_report *rep)
+tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
 {
-    if (!rep) return;
-    tldr_solution_free(&rep->solution);
-    tldr_ocp_free(rep->ocp);
-    tldr_model_destroy(&rep->model);   /* may wrap guarded, which wraps physics: outermost first */
-    tldr_model_destroy(&rep->guarded);
-    tldr_model_destroy(&rep->physics);
-    tldr_model_destroy(&rep->jump);
-    tldr_model_destroy(&rep->model_b);
-    tldr_model_destroy(&rep->guarded_b);
-    tldr_model_destroy(&rep->physics_b);
-    memset(rep, 0, sizeof *rep);
+    tldr_problem p;
+    tldr_status st = tldr_problem_load(path, &p, err);
+    if (st == TLDR_OK && out) tldr_problem_print(out, &p);
+    return st;
 }

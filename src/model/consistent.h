@@ -95,6 +95,13 @@ static inline int tldr_consistent_iu_Ts(int K) { return 3 * K; }        /* mode 
 double tldr_consistent_edge_phi0(const tldr_consistent_params *p);
 double tldr_consistent_edge_theta(const tldr_consistent_params *p);
 
+/* World-frame geometry for a state x of a phase in `mode` (layout above): the sphere's centre C [m], and rod i's
+ * tip C + (r + l_i)(-sin zeta_i, -cos zeta_i) [m]. */
+void tldr_consistent_centre(const tldr_consistent_params *p, tldr_support_mode mode, const double *x, double *cx_m,
+                            double *cy_m);
+void tldr_consistent_tip(const tldr_consistent_params *p, tldr_support_mode mode, const double *x, int i,
+                         double *tx_m, double *ty_m);
+
 /* Plain functions (no ops table) for tests and the simulator; x and u use the layout above. */
 /* Total (kinetic + potential, datum y = 0) and kinetic energy [J]; either pointer may be NULL. */
 tldr_status tldr_consistent_energy(const tldr_model *m, const double *x, double *total_J, double *kinetic_J,

@@ -196,6 +196,7 @@ tldr_status tldr_ocp_link_map(tldr_ocp *o, int to_phase, const tldr_model *map, 
 
 int tldr_ocp_num_phases(const tldr_ocp *o) { return o->nphases; }
 tldr_phase *tldr_ocp_phase(tldr_ocp *o, int p) { return (p >= 0 && p < o->nphases) ? &o->phases[p] : NULL; }
+const tldr_phase *tldr_ocp_phase_const(const tldr_ocp *o, int p) { return (p >= 0 && p < o->nphases) ? &o->phases[p] : NULL; }
 
 tldr_status tldr_ocp_set_mesh(tldr_ocp *o, int p, int intervals, const double *fr, tldr_error *err)
 {

@@ -92,6 +92,13 @@ tldr_status tldr_ocp_link_all(tldr_ocp *ocp, int to_phase, tldr_error *err);
  * ocp); its exact derivatives enter the Jacobian and Hessian like a model's. */
 tldr_status tldr_ocp_link_map(tldr_ocp *ocp, int to_phase, const tldr_model *map, tldr_error *err);
 
+/* A new, unbuilt ocp with the same description as src (built or not): settings, phases with every bound, scale,
+ * weight, guess and mesh, links and jump maps (models and maps stay borrowed). Free with tldr_ocp_free. */
+tldr_status tldr_ocp_copy(const tldr_ocp *src, tldr_ocp **out, tldr_error *err);
+
+/* Read-only access to phase p of any ocp (NULL when out of range). */
+const tldr_phase *tldr_ocp_phase_const(const tldr_ocp *ocp, int p);
+
 /* Validates the description and computes the NLP layout and sparsity (once). */
 tldr_status tldr_ocp_build(tldr_ocp *ocp, tldr_error *err);
 

@@ -102,6 +102,9 @@ tldr_status tldr_svg_chart_xrange(tldr_svg_chart *ch, double lo, double hi, tldr
 tldr_status tldr_svg_chart_yrange(tldr_svg_chart *ch, double lo, double hi, tldr_error *err);
 
 void tldr_svg_chart_legend(tldr_svg_chart *ch, tldr_svg_legend_pos pos);
+/* With TLDR_SVG_LEGEND_OUTSIDE_RIGHT: reserve at least min_px for the legend column, so that the panels of one
+ * figure (and of related figures) get plot areas of the same width whatever their legends say. */
+void tldr_svg_chart_legend_width(tldr_svg_chart *ch, double min_px);
 
 /* Adds a series (data copied). name NULL or "" = not listed in the legend (e.g. extra orbits of a family).
  * style NULL = defaults. n >= 1; non-finite values make gaps. */

@@ -40,6 +40,7 @@ struct tldr_svg_chart {
     int has_xr, has_yr;
     double xr[2], yr[2];
     tldr_svg_legend_pos legend;
+    double legend_min_w; /* reserved legend column beside the plot (OUTSIDE_RIGHT) [px] */
     series *s;
     size_t ns;
     refline *r;
@@ -154,6 +155,8 @@ tldr_status tldr_svg_chart_yrange(tldr_svg_chart *ch, double lo, double hi, tldr
 }
 
 void tldr_svg_chart_legend(tldr_svg_chart *ch, tldr_svg_legend_pos pos) { ch->legend = pos; }
+
+void tldr_svg_chart_legend_width(tldr_svg_chart *ch, double min_px) { ch->legend_min_w = min_px > 0 ? min_px : 0; }
 
 static tldr_status make_style(tldr_svg_chart *ch, const tldr_svg_style *in, const char *def_color,
                               const char *def_dash, double def_width, chart_style *out, tldr_error *err)
@@ -369,6 +372,7 @@ static tldr_status draw_axes(const tldr_svg_chart *ch, tldr_svg_canvas *c, const
 {
     tldr_status st = TLDR_OK;
     const tldr_svg_paint grid = {"#dddddd", 1.0, NULL, NULL, 0.0}, axis = {"black", 1.0, NULL, NULL, 0.0};
+    double ytick_px = 0.0; /* the widest y tick label: the rotated y label goes left of it */
     for (int is_x = 1; is_x >= 0; is_x--) {
         double lo = is_x ? f->x0 : f->y0, hi = is_x ? f->x1 : f->y1, first, step;
         int count;
@@ -389,6 +393,7 @@ static tldr_status draw_axes(const tldr_svg_chart *ch, tldr_svg_canvas *c, const
                 TRY(tldr_svg_line(c, f->px, Y, f->px + f->pw, Y, &grid, err));
                 TRY(tldr_svg_line(c, f->px - 5, Y, f->px, Y, &axis, err));
                 TRY(tldr_svg_text(c, f->px - 8, Y + 4, lab, 12, TLDR_SVG_ANCHOR_END, 0, NULL, err));
+                ytick_px = fmax(ytick_px, 7.0 * (double)strlen(lab));
             }
         }
     }
@@ -396,8 +401,14 @@ static tldr_status draw_axes(const tldr_svg_chart *ch, tldr_svg_canvas *c, const
     if (ch->xlabel)
         TRY(tldr_svg_text(c, f->px + f->pw / 2, f->py + f->ph + 40, ch->xlabel, 14, TLDR_SVG_ANCHOR_MIDDLE, 0, NULL,
                           err));
-    if (ch->ylabel)
-        TRY(tldr_svg_text(c, f->px - 52, f->py + f->ph / 2, ch->ylabel, 14, TLDR_SVG_ANCHOR_MIDDLE, -90, NULL, err));
+    if (ch->ylabel) {
+        /* the rotated label must stay within its own panel (about the plot height plus its margins), or it runs
+         * into the panel above or below: a long label gets a smaller font */
+        const double chars = (double)utf8_len(ch->ylabel), room = f->ph + 40.0;
+        const double font = chars * 0.58 * 14.0 > room ? fmax(8.0, room / (0.58 * chars)) : 14.0;
+        const double x = fmin(f->px - 52, f->px - 8 - ytick_px - 0.5 * font - 4); /* clear of the tick labels */
+        TRY(tldr_svg_text(c, x, f->py + f->ph / 2, ch->ylabel, font, TLDR_SVG_ANCHOR_MIDDLE, -90, NULL, err));
+    }
 done:
     return st;
 }
@@ -506,6 +517,7 @@ tldr_status tldr_svg_chart_render(const tldr_svg_chart *ch, tldr_svg_canvas *c, 
     if (ch->legend == TLDR_SVG_LEGEND_OUTSIDE_RIGHT) {
         double lw, lh;
         legend_size(ch, &lw, &lh);
+        if (lw < ch->legend_min_w) lw = ch->legend_min_w;
         if (lw > 0.0) f.pw -= lw + 12.0;
         if (f.pw < 100.0)
             return tldr_error_set(err, TLDR_ERR_INVALID, "svg chart: viewport %g px too narrow for the legend", w);

@@ -1,35 +1,23 @@
-# tests for src/app
+# tests for the solve path (task builders, pipeline, report writers)
 # The solve tests run without meson's MALLOC_PERTURB_ (it makes glibc fill every allocation, and MUMPS allocates its
 # large workspaces at every factorisation: the refined obstacle took 536 s instead of 117 s, with the same result to
 # the last digit). The unit tests of the lower layers keep it; ASan/UBSan cover memory errors here.
 solve_env = ['MALLOC_PERTURB_=0']
-# --- lead: skeleton end to end ---
+solve_deps = [app_dep]
 test('solve_roll', executable('test_solve_roll', 'test_solve_roll.c', include_directories : test_inc,
-  dependencies : [app_dep]), args : [meson.project_source_root() / 'problems'], protocol : 'tap', suite : 'app',
+  dependencies : solve_deps), args : [meson.project_source_root() / 'problems'], protocol : 'tap', suite : 'app',
   env : solve_env, timeout : 120)
-# --- end lead block ---
-# --- paper work: `tldropt paper` and the SVG writer (edit only this block) ---
 test('paper_cmd', executable('test_paper_cmd', 'test_paper_cmd.c', include_directories : test_inc,
-  dependencies : [app_dep]), protocol : 'tap', suite : 'model-paper')
-# --- end paper block ---
-# --- lead: rod tasks ---
+  dependencies : solve_deps), protocol : 'tap', suite : 'report')
 test('rod_tasks', executable('test_rod_tasks', 'test_rod_tasks.c', include_directories : test_inc,
-  dependencies : [app_dep]), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
-# --- end lead block ---
-# --- papertask ---
+  dependencies : solve_deps), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
 test('paper_roll', executable('test_paper_roll', 'test_paper_roll.c', include_directories : test_inc,
-  dependencies : [app_dep]), args : [meson.project_source_root() / 'problems'], protocol : 'tap',
-  suite : 'app-paper', env : solve_env, timeout : 300)
-# --- end papertask ---
-# --- lead: climb ---
+  dependencies : solve_deps), args : [meson.project_source_root() / 'problems'], protocol : 'tap',
+  suite : 'app', env : solve_env, timeout : 300)
 test('climb', executable('test_climb', 'test_climb.c', include_directories : test_inc,
-  dependencies : [app_dep]), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
-# --- end lead block ---
-# --- lead: shipped problems against their committed references ---
+  dependencies : solve_deps), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
 test('shipped', executable('test_shipped', 'test_shipped.c', include_directories : test_inc,
-  dependencies : [app_dep]), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', env : solve_env, timeout : 600)
-# --- end lead block ---
-# --- scheduled ---
+  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', env : solve_env,
+  timeout : 600)
 test('scheduled', executable('test_scheduled', 'test_scheduled.c', include_directories : test_inc,
-  dependencies : [app_dep]), protocol : 'tap', suite : 'app-scheduled', env : solve_env, timeout : 300)
-# --- end scheduled ---
+  dependencies : solve_deps), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)

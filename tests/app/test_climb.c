@@ -4,12 +4,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/rod_geometry.h"
-#include "app/solve.h"
+#include "core/constants.h"
 #include "model/consistent.h"
 #include "model/consistent_impact.h"
+#include "solve_util.h"
 #include "tap.h"
-#include "core/constants.h"
 
 static const char *yaml =
     "name: climb-test\n"
@@ -28,29 +27,40 @@ static const char *yaml =
     "transcription:\n"
     "  intervals: 20\n";
 
-static tldr_status run(double stroke, double force, double distance, tldr_solve_report *rep, tldr_error *err)
+static tldr_status run(double stroke, double force, double distance, solved *rep, tldr_error *err)
 {
     char text[2048];
     snprintf(text, sizeof text, yaml, stroke, force, distance);
     tldr_problem p;
+    memset(rep, 0, sizeof *rep);
     tldr_status st = tldr_problem_parse_string(text, "climb-test", &p, err);
     if (st != TLDR_OK) return st;
-    return tldr_app_solve(&p, NULL, rep, err);
+    st = solve_problem(&p, rep);
+    *err = rep->err;
+    return st;
+}
+
+/* A post-solve finding by group and key (NAN if absent). */
+static double finding(const tldr_findings *f, const char *group, const char *key)
+{
+    for (int i = 0; i < f->n; i++)
+        if (strcmp(f->item[i].group, group) == 0 && strcmp(f->item[i].key, key) == 0) return f->item[i].value;
+    return NAN;
 }
 
 static int out(const tldr_model *m, const char *name) { return tldr_model_find(m, TLDR_VAR_OUTPUT, name); }
 
 int main(void)
 {
-    tldr_solve_report rep;
+    solved rep;
     tldr_error err = {0};
     tldr_status st = run(0.1, 50.0, 0.0, &rep, &err);
     tap_ok(st == TLDR_OK, "climb from the edge, Moon, 50 N: solved (%s; %d iterations, %.2f s)", err.msg,
-           rep.solver.iterations, rep.solver.solve_seconds);
+           rep.res.record.iterations, rep.res.record.solve_seconds);
     if (st == TLDR_OK) {
-        const tldr_consistent_params *cp = &rep.rods;
-        const tldr_phase_solution *ps = &rep.solution.phases[rep.solution.nphases - 1];
-        const tldr_model *m = tldr_ocp_phase(rep.ocp, rep.solution.nphases - 1)->model;
+        const tldr_consistent_params *cp = &rep.task->rods;
+        const tldr_phase_solution *ps = &rep.res.final.solution.phases[rep.res.final.solution.nphases - 1];
+        const tldr_model *m = tldr_task_phase_model(rep.task, rep.res.final.solution.nphases - 1);
         const double *xf = ps->x + (size_t)(ps->npoints - 1) * ps->nx;
         const double phi_end = tldr_consistent_edge_phi0(cp) - (xf[0] - tldr_consistent_edge_theta(cp));
         tap_ok(fabs(phi_end) < 1e-8, "ends on the top of the step (phi = %.2e rad)", phi_end);
@@ -67,12 +77,14 @@ int main(void)
         tap_ok(rn_min >= -1e-6 * Mg, "edge pushes (min R_n = %.4g N)", rn_min);
         tap_ok(cone_min >= -1e-6 * Mg, "edge reaction inside its friction cone (min margin %.4g N)", cone_min);
         tap_ok(clear_min >= -1e-8, "sphere stays off the lower ground while pivoting (min clearance %.3g m)", clear_min);
-        tap_diag("climb from the edge: final time %.6f s, objective %.9f", rep.solution.final_time_s, rep.solution.objective);
-        tap_ok(rep.step_intrusion_m == 0.0 && rep.step_intrusion_rod == -1,
-               "no rod tip enters the step, sampled at 10 per interval (deepest %.3g m)", rep.step_intrusion_m);
+        tap_diag("climb from the edge: final time %.6f s, objective %.9f", rep.res.final.solution.final_time_s, rep.res.final.solution.objective);
+        const tldr_findings *fd = &rep.res.findings;
+        tap_ok(finding(fd, "step_intrusion", "depth_m") == 0.0 && finding(fd, "step_intrusion", "rod") == -1,
+               "no rod tip enters the step, sampled at 10 per interval (deepest %.3g m)",
+               finding(fd, "step_intrusion", "depth_m"));
         /* the check sees an intrusion: every rod fully extended while pivoting puts the forward tips into the
          * step; the deepest at the points, computed here from the geometry (tip = C + (r + l)(-sin z, -cos z)) */
-        tldr_phase_solution *pw = &rep.solution.phases[rep.solution.nphases - 1];
+        tldr_phase_solution *pw = &rep.res.final.solution.phases[rep.res.final.solution.nphases - 1];
         double want = 0;
         for (int q = 0; q < pw->npoints; q++) {
             double *x = pw->x + (size_t)q * pw->nx, *xd = pw->xdot + (size_t)q * pw->nx;
@@ -86,40 +98,42 @@ int main(void)
                 want = fmax(want, fmin(tx - cp->x_e, cp->h - ty));
             }
         }
-        tldr_step_intrusion si;
-        int okc = tldr_rod_step_intrusion(&rep, 10, &si, &err) == TLDR_OK;
-        tap_ok(okc && want > 1e-3 && si.depth_m >= want - 1e-12 && si.rod >= 0,
-               "rods forced to full stroke: intrusion found, %.4g m by rod %d (deepest at the points %.4g m)", si.depth_m,
-               si.rod, want);
+        tldr_findings forced = {0};
+        int okc = rep.task->post_solve(rep.task, rep.res.final.ocp, &rep.res.final.solution, &forced, &err) == TLDR_OK;
+        const double depth = finding(&forced, "step_intrusion", "depth_m");
+        const double rod = finding(&forced, "step_intrusion", "rod");
+        tap_ok(okc && want > 1e-3 && depth >= want - 1e-12 && rod >= 0 && strstr(forced.warnings, "into the step"),
+               "rods forced to full stroke: intrusion found, %.4g m by rod %.0f (deepest at the points %.4g m)", depth,
+               rod, want);
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     /* rolling 0.2 m to the step first: the sphere may meet the edge moving, through the impact jump map */
     st = run(0.1, 50.0, 0.2, &rep, &err);
-    tap_ok(st == TLDR_OK && rep.solution.nphases == 2, "roll to the step, impact, pivot: solved (%s; %d iterations, %.2f s)",
-           err.msg, rep.solver.iterations, rep.solver.solve_seconds);
-    if (st == TLDR_OK && rep.solution.nphases == 2) {
-        const tldr_phase_solution *pa = &rep.solution.phases[0], *pb = &rep.solution.phases[1];
+    tap_ok(st == TLDR_OK && rep.res.final.solution.nphases == 2, "roll to the step, impact, pivot: solved (%s; %d iterations, %.2f s)",
+           err.msg, rep.res.record.iterations, rep.res.record.solve_seconds);
+    if (st == TLDR_OK && rep.res.final.solution.nphases == 2) {
+        const tldr_phase_solution *pa = &rep.res.final.solution.phases[0], *pb = &rep.res.final.solution.phases[1];
         const double *xm = pa->x + (size_t)(pa->npoints - 1) * pa->nx, *xp = pb->x;
-        const double want = tldr_consistent_impact_theta_dot(&rep.rods, xm);
+        const double want = tldr_consistent_impact_theta_dot(&rep.task->rods, xm);
         tap_diag("impact: theta_dot %.6f -> %.6f rad/s (map %.6f); final time %.6f s", xm[1], xp[1], want,
-                 rep.solution.final_time_s);
+                 rep.res.final.solution.final_time_s);
         tap_ok(fabs(xp[1] - want) < 1e-8 && fabs(xp[0] - xm[0]) < 1e-9, /* the jump rows hold to Ipopt tol 1e-9 */
                "the pivot starts from the impact map's state (theta_dot off by %.1e rad/s, theta by %.1e rad)",
                xp[1] - want, xp[0] - xm[0]);
         tap_ok(xm[1] >= -1e-9, "the sphere meets the edge moving forward or at rest (theta_dot- = %.4f)", xm[1]);
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     /* pre-solve checks: clear messages, no solver run */
     st = run(0.1, 10.0, 0.0, &rep, &err);
     tap_ok(st == TLDR_ERR_INFEASIBLE && tldr_status_exit_code(st) == 1 && strstr(err.msg, "needs at least") &&
-               strstr(err.msg, "max_force is 10.0 N") && rep.solver.iterations == 0,
+               strstr(err.msg, "max_force is 10.0 N") && rep.res.record.iterations == 0 && !rep.task,
            "max_force below the static pivot-onset force: refused before solving (%s)", err.msg);
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
     st = run(0.05, 50.0, 0.0, &rep, &err);
     tap_ok(st == TLDR_ERR_INFEASIBLE && strstr(err.msg, "must exceed task.step_height"),
            "stroke below the step height: refused (%s)", err.msg);
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
     return tap_done();
 }

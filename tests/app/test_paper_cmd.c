@@ -7,7 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "app/paper.h"
+#include "app/app.h"
 #include "plot/svg.h"
 #include "tap.h"
 

@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/solve.h"
+#include "solve_util.h"
 #include "model/paper_model.h"
 #include "tap.h"
 
@@ -29,24 +29,23 @@ static int out_ix(const tldr_model *m, const char *fmt, int i)
     return tldr_model_find(m, TLDR_VAR_OUTPUT, name);
 }
 
-static run solve(const tldr_problem *p, tldr_solve_report *rep, const char *what)
+static run solve(const tldr_problem *p, solved *rep, const char *what)
 {
-    tldr_error err = {0};
     run r = {0, NAN, NAN, 0, 0};
-    tldr_status st = tldr_app_solve(p, NULL, rep, &err);
-    if (st != TLDR_OK) tap_diag("%s: solve: %s", what, err.msg);
-    r.ok = st == TLDR_OK && rep->solved;
-    r.final_time_s = rep->solution.final_time_s;
-    r.objective = rep->solution.objective;
-    r.iterations = rep->solver.iterations;
-    r.nsteps = rep->nsteps;
+    tldr_status st = solve_problem(p, rep);
+    if (st != TLDR_OK) tap_diag("%s: solve: %s", what, rep->err.msg);
+    r.ok = st == TLDR_OK && rep->res.solved;
+    r.final_time_s = rep->res.final.solution.final_time_s;
+    r.objective = rep->res.final.solution.objective;
+    r.iterations = rep->res.record.iterations;
+    r.nsteps = rep->res.record.nsteps;
     tap_ok(r.ok, "%s: solved (%d iterations over %d homotopy steps, %.2f s)", what, r.iterations, r.nsteps,
-           rep->solver.solve_seconds);
+           rep->res.record.solve_seconds);
     if (r.ok) {
         char steps[256] = "";
-        for (int k = 0; k < rep->nsteps; k++) {
+        for (int k = 0; k < rep->res.record.nsteps; k++) {
             size_t n = strlen(steps);
-            snprintf(steps + n, sizeof steps - n, " eps %.0e: %d", rep->eps[k], rep->step_iterations[k]);
+            snprintf(steps + n, sizeof steps - n, " eps %.0e: %d", rep->res.record.eps[k], rep->res.record.step_iterations[k]);
         }
         tap_diag("%s: final time %.6f s, objective %.9f, iterations per step:%s", what, r.final_time_s, r.objective,
                  steps);
@@ -55,15 +54,15 @@ static run solve(const tldr_problem *p, tldr_solve_report *rep, const char *what
 }
 
 /* Checks a solved paper roll at its collocation points. */
-static void check_paper(const tldr_problem *p, const tldr_solve_report *rep, const char *what)
+static void check_paper(const tldr_problem *p, const solved *rep, const char *what)
 {
-    const tldr_model *m = &rep->model;
+    const tldr_model *m = tldr_task_phase_model(rep->task, 0);
     const tldr_paper_model_params *pp = tldr_paper_model_params_of(m);
     tap_ok(pp != NULL, "%s: the phase runs the paper model (%s)", what, m->ops->name);
     if (!pp) return;
     const int K = pp->K;
     const double r = pp->r_m, mg = pp->m * pp->g, Fmax = p->robot.rods.max_force_N;
-    const tldr_phase_solution *ps = &rep->solution.phases[0];
+    const tldr_phase_solution *ps = &rep->res.final.solution.phases[0];
     const double *xf = ps->x + (size_t)(ps->npoints - 1) * ps->nx;
     tap_close(xf[0], p->task.target_roll_rad, 1e-8, "%s: reaches the target roll", what);
     double rest = fmax(fabs(xf[1]), fabs(xf[3]));
@@ -90,8 +89,8 @@ static void check_paper(const tldr_problem *p, const tldr_solve_report *rep, con
         }
         pushing_rods += pushed;
     }
-    const double eps = rep->eps[rep->nsteps - 1];
-    tap_ok(rep->nsteps >= 1 && fabs(eps - p->contact.eps_final) <= 1e-9 * p->contact.eps_final,
+    const double eps = rep->res.record.eps[rep->res.record.nsteps - 1];
+    tap_ok(rep->res.record.nsteps >= 1 && fabs(eps - p->contact.eps_final) <= 1e-9 * p->contact.eps_final,
            "%s: the homotopy ended at eps_final = %.0e", what, eps);
     tap_ok(F_lo >= -1e-8 * mg && F_hi <= Fmax * (1 + 1e-8), "%s: 0 <= F_i <= max_force at the points (%.3g .. %.6g N)",
            what, F_lo, F_hi);
@@ -122,18 +121,18 @@ int main(int argc, char **argv)
     if (!load(dir, &base)) return tap_done();
     tap_ok(base.model == TLDR_MODEL_PAPER_CORRECTED && base.task.target_roll_given && base.task.end_at_rest,
            "the shipped problem is a paper-corrected roll to rest");
-    tldr_solve_report rep;
+    solved rep;
 
     tldr_problem p = base;
     run corr = solve(&p, &rep, "paper-corrected");
     if (corr.ok) check_paper(&p, &rep, "paper-corrected");
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     p = base;
     p.model = TLDR_MODEL_PAPER;
     run prin = solve(&p, &rep, "paper (printed)");
     if (prin.ok) check_paper(&p, &rep, "paper (printed)");
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     p = base;
     p.model = TLDR_MODEL_CONSISTENT; /* same robot, friction coefficients, target, horizon and mesh */
@@ -141,11 +140,11 @@ int main(int argc, char **argv)
                                         * takes 1556 iterations (79 s) and does not change the conclusion */
     run cons = solve(&p, &rep, "consistent");
     if (cons.ok) {
-        const tldr_phase_solution *ps = &rep.solution.phases[0];
+        const tldr_phase_solution *ps = &rep.res.final.solution.phases[0];
         tap_close(ps->x[(size_t)(ps->npoints - 1) * ps->nx], p.task.target_roll_rad, 1e-8,
                   "consistent: reaches the target roll");
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     if (corr.ok && prin.ok && cons.ok) {
         tap_diag("minimum time to %.3g rad at rest: paper-corrected %.6f s, paper %.6f s, consistent %.6f s", base.task.target_roll_rad,
@@ -167,17 +166,17 @@ int main(int argc, char **argv)
     p.task.leverage_only = 1;
     run lev = solve(&p, &rep, "paper-corrected, leverage only");
     if (lev.ok) {
-        const tldr_phase_solution *ps = &rep.solution.phases[0];
+        const tldr_phase_solution *ps = &rep.res.final.solution.phases[0];
         double F_abs = 0;
         for (int q = 0; q < ps->npoints; q++)
             for (int i = 0; i < p.robot.rods.count; i++)
                 F_abs = fmax(F_abs, fabs(ps->u[(size_t)q * ps->nu + tldr_paper_model_iu_F(p.robot.rods.count, i)]));
-        tap_ok(F_abs == 0.0 && rep.nsteps == 0, "leverage only: no rod pushes (max |F_i| %.3g N), no homotopy", F_abs);
+        tap_ok(F_abs == 0.0 && rep.res.record.nsteps == 0, "leverage only: no rod pushes (max |F_i| %.3g N), no homotopy", F_abs);
         tap_close(ps->x[(size_t)(ps->npoints - 1) * ps->nx], p.task.target_roll_rad, 1e-8,
                   "leverage only: reaches the target roll (in %.4f s)", lev.final_time_s);
         if (corr.ok) tap_ok(lev.final_time_s > corr.final_time_s, "leverage only is slower than pushing");
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     /* grip fractions outside the paper's [0, 1] */
     const char *keys[2] = {"world.friction.sphere", "world.friction.tip"};
@@ -186,10 +185,11 @@ int main(int argc, char **argv)
         if (k == 0) p.world.friction.sphere = 1.5;
         else p.world.friction.tip = -0.1;
         tldr_error err = {0};
-        tldr_status st = tldr_app_build_task(&p, &rep, &err);
+        tldr_task *t = NULL;
+        tldr_status st = tldr_task_build(&t, &p, &err);
         tap_ok(st == TLDR_ERR_INPUT && strstr(err.msg, keys[k]) != NULL, "%s out of [0, 1] is refused: %s", keys[k],
                err.msg);
-        tldr_solve_report_free(&rep);
+        tldr_task_free(t);
     }
     return tap_done();
 }

@@ -13,8 +13,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app/rod_plots.h"
-#include "app/solve.h"
+#include "report/rod_usage.h"
+#include "solve_util.h"
 #include "model/consistent.h"
 #include "tap.h"
 
@@ -61,16 +61,16 @@ static void note_out(worst *w, double viol, double scale, int at_point, const ch
 }
 
 /* Checks bounds of states, controls and the constrained outputs at t; lower/upper from the OCP phase. */
-static void check_at(const tldr_solve_report *rep, double t, int at_point, worst *w)
+static void check_at(const solved *rep, double t, int at_point, worst *w)
 {
-    tldr_phase *ph = tldr_ocp_phase(rep->ocp, 0);
-    const tldr_model *m = &rep->model;
+    const tldr_phase *ph = tldr_ocp_phase_const(rep->res.final.ocp, 0);
+    const tldr_model *m = tldr_task_phase_model(rep->task, 0);
     double x[64], u[64], y[512];
     int p;
     tldr_error err;
-    tldr_solution_eval(&rep->solution, t, &p, x, u, &err);
+    tldr_solution_eval(&rep->res.final.solution, t, &p, x, u, &err);
     m->ops->eval(m, x, u, y, &err);
-    const tldr_consistent_params *cp = rep->has_rods ? &rep->rods : NULL;
+    const tldr_consistent_params *cp = &rep->task->rods;
     const double Mg = cp->M * cp->g;
     for (int i = 0; i < m->nx; i++) {
         double sc = i < 2 ? 1.0 : (i < 2 + cp->K ? cp->l_max : cp->v_max);
@@ -95,7 +95,7 @@ static const char *method = "trapezoid";
 static double reg = 1e-4;
 static int passes = 4;
 
-static int solve(const char *leverage, tldr_problem *p, tldr_solve_report *rep)
+static int solve(const char *leverage, tldr_problem *p, solved *rep)
 {
     char text[2048];
     snprintf(text, sizeof text, base_yaml, leverage, reg, method, passes);
@@ -104,21 +104,21 @@ static int solve(const char *leverage, tldr_problem *p, tldr_solve_report *rep)
         tap_diag("parse: %s", err.msg);
         return 0;
     }
-    tldr_status st = tldr_app_solve(p, NULL, rep, &err);
-    if (st != TLDR_OK) tap_diag("solve: %s", err.msg);
+    tldr_status st = solve_problem(p, rep);
+    if (st != TLDR_OK) tap_diag("solve: %s", rep->err.msg);
     return st == TLDR_OK;
 }
 
-static void resample_check(const tldr_solve_report *rep, const char *what)
+static void resample_check(const solved *rep, const char *what)
 {
-    const tldr_phase_solution *ps = &rep->solution.phases[0];
+    const tldr_phase_solution *ps = &rep->res.final.solution.phases[0];
     worst w = {0, 0, 0, "", "", ""};
     for (int q = 0; q < ps->npoints; q++) check_at(rep, ps->t[q], 1, &w);
     for (int k = 0; k < ps->intervals; k++) /* the mesh may be non-uniform after refinement */
         for (int j = 0; j <= 10; j++)
             check_at(rep, ps->t0_s + ps->duration_s * (ps->mesh[k] + (ps->mesh[k + 1] - ps->mesh[k]) * j / 10.0),
                      j == 0 || j == 10, &w);
-    const tldr_refine_record *rr = &rep->refine;
+    const tldr_refine_record *rr = &rep->res.record.refine;
     for (int i = 0; i <= rr->npasses; i++)
         tap_diag("%s: mesh %d: %d intervals, worst between points %.3e, %d iterations, objective %.9f", what, i,
                  rr->intervals[i], rr->worst[i], rr->iterations[i], rr->objective[i]);
@@ -139,22 +139,26 @@ int main(int argc, char **argv)
     if (argc > 2) reg = atof(argv[2]);
     if (argc > 3) passes = atoi(argv[3]);
     tldr_problem p;
-    tldr_solve_report rep;
+    solved rep;
     /* contact-implicit roll */
     int ok = solve("false", &p, &rep);
-    tap_ok(ok, "rod roll 0.5 rad: solved (%d iterations over %d homotopy steps, %.2f s)", rep.solver.iterations,
-           rep.nsteps, rep.solver.solve_seconds);
+    tap_ok(ok, "rod roll 0.5 rad: solved (%d iterations over %d homotopy steps, %.2f s)", rep.res.record.iterations,
+           rep.res.record.nsteps, rep.res.record.solve_seconds);
     if (ok) {
-        const tldr_phase_solution *ps = &rep.solution.phases[0];
+        const tldr_phase_solution *ps = &rep.res.final.solution.phases[0];
         const double *xf = ps->x + (size_t)(ps->npoints - 1) * ps->nx;
         tap_close(xf[0], 0.5, 1e-8, "reaches the target roll");
         tap_ok(fabs(xf[1]) < 1e-8, "ends at rest (theta_dot = %.2e)", xf[1]);
-        tap_diag("final time %.6f s, objective %.9f", rep.solution.final_time_s, rep.solution.objective);
+        tap_diag("final time %.6f s, objective %.9f", rep.res.final.solution.final_time_s, rep.res.final.solution.objective);
         resample_check(&rep, "rod roll");
         tldr_rod_usage use[TLDR_CONSISTENT_MAX_RODS];
         tldr_error err;
         const double thr = 1e-3 * 25.0 * 9.81;
-        tldr_rod_usage_of(&rep, thr, use, 10, &err);
+        tldr_schedule *sch = NULL;
+        tldr_status sst = tldr_schedule_create(&sch, rep.res.final.ocp, &rep.res.final.solution, &err);
+        if (sst == TLDR_OK) sst = tldr_rod_usage_of(sch, 10, thr, use, &err);
+        tldr_schedule_free(sch);
+        tap_ok(sst == TLDR_OK, "rod usage from the schedule (%s)", sst == TLDR_OK ? "" : err.msg);
         int pushing = 0;
         double peak = 0;
         for (int i = 0; i < 10; i++) {
@@ -164,23 +168,23 @@ int main(int argc, char **argv)
         tap_ok(pushing >= 1, "%d rods pushed at some time: the optimiser chose the sequence", pushing);
         tap_ok(peak <= 50.0 * (1 + 1e-6), "peak actuator force %.4f N within max_force", peak);
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     /* leverage-only roll */
     ok = solve("true", &p, &rep);
-    tap_ok(ok, "leverage-only roll 0.5 rad: solved (%d iterations, %.2f s)", rep.solver.iterations,
-           rep.solver.solve_seconds);
+    tap_ok(ok, "leverage-only roll 0.5 rad: solved (%d iterations, %.2f s)", rep.res.record.iterations,
+           rep.res.record.solve_seconds);
     if (ok) {
-        const tldr_phase_solution *ps = &rep.solution.phases[0];
+        const tldr_phase_solution *ps = &rep.res.final.solution.phases[0];
         double lam_max = 0;
         for (int q = 0; q < ps->npoints; q++)
             for (int i = 0; i < 10; i++) lam_max = fmax(lam_max, ps->u[(size_t)q * ps->nu + tldr_consistent_iu_lambda(10, i)]);
         tap_ok(lam_max == 0.0, "no rod ever pushes on the ground (max lambda %.3g N)", lam_max);
         tap_close(ps->x[(size_t)(ps->npoints - 1) * ps->nx], 0.5, 1e-8, "leverage alone reaches the target roll");
-        tap_diag("leverage: final time %.6f s", rep.solution.final_time_s);
+        tap_diag("leverage: final time %.6f s", rep.res.final.solution.final_time_s);
         resample_check(&rep, "leverage roll");
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
 
     /* min_work: the objective is the smoothed positive actuator work; the exact positive work of the schedule
      * (trapezoid rule over the points, the transcription's own quadrature) lies between it minus the smoothing
@@ -191,11 +195,11 @@ int main(int argc, char **argv)
                            "regularization: 0\ntranscription: {intervals: 16}\n";
         tldr_error err = {0};
         int okp = tldr_problem_parse_string(work, "work", &p, &err) == TLDR_OK;
-        int oks = okp && tldr_app_solve(&p, NULL, &rep, &err) == TLDR_OK;
-        tap_ok(oks, "min_work roll solved (%s; %d iterations)", err.msg, rep.solver.iterations);
+        int oks = okp && solve_problem(&p, &rep) == TLDR_OK;
+        tap_ok(oks, "min_work roll solved (%s; %d iterations)", okp ? rep.err.msg : err.msg, rep.res.record.iterations);
         if (oks) {
-            const tldr_phase_solution *ps = &rep.solution.phases[0];
-            const tldr_model *m = &rep.model;
+            const tldr_phase_solution *ps = &rep.res.final.solution.phases[0];
+            const tldr_model *m = tldr_task_phase_model(rep.task, 0);
             double W = 0;
             for (int q = 0; q + 1 < ps->npoints; q++)
                 for (int i = 0; i < 10; i++) {
@@ -208,12 +212,12 @@ int main(int argc, char **argv)
                 }
             const double bias = 10 * 0.5 * 1e-4 * 50 * 0.1 * 4.0;
             tap_diag("min_work: objective %.6f J, exact positive work %.6f J, smoothing bias bound %.4f J",
-                     rep.solution.objective, W, bias);
-            tap_ok(W <= rep.solution.objective + 1e-9 && W >= rep.solution.objective - bias - 1e-9 && W > 0,
+                     rep.res.final.solution.objective, W, bias);
+            tap_ok(W <= rep.res.final.solution.objective + 1e-9 && W >= rep.res.final.solution.objective - bias - 1e-9 && W > 0,
                    "exact positive work %.5f J within [objective - bias, objective] = [%.5f, %.5f]", W,
-                   rep.solution.objective - bias, rep.solution.objective);
+                   rep.res.final.solution.objective - bias, rep.res.final.solution.objective);
         }
-        tldr_solve_report_free(&rep);
+        solved_free(&rep);
     }
 
     /* a robot with too few rods for continuous pushing gets the pre-solve warning with the numbers */
@@ -222,10 +226,11 @@ int main(int argc, char **argv)
                           "task: {type: roll, target_roll: 0.2}\ntranscription: {intervals: 10}\nhorizon: 60\n";
         tldr_error err = {0};
         if (tldr_problem_parse_string(few, "few", &p, &err) == TLDR_OK) {
-            tldr_app_build_task(&p, &rep, &err);
-            tap_ok(strstr(rep.warnings, "6 rods") && strstr(rep.warnings, "needs 10 rods"),
-                   "6 rods, 0.1 m stroke: push-window warning (%s)", rep.warnings);
-            tldr_solve_report_free(&rep);
+            tldr_task *t = NULL;
+            tldr_status st = tldr_task_build(&t, &p, &err);
+            tap_ok(st == TLDR_OK && strstr(t->warnings, "6 rods") && strstr(t->warnings, "needs 10 rods"),
+                   "6 rods, 0.1 m stroke: push-window warning (%s)", st == TLDR_OK ? t->warnings : err.msg);
+            tldr_task_free(t);
         } else {
             tap_ok(0, "parse: %s", err.msg);
         }

@@ -12,9 +12,10 @@
 #include <string.h>
 #include <time.h>
 
-#include "app/solve_scheduled.h"
 #include "model/consistent.h"
+#include "solve_util.h"
 #include "tap.h"
+#include "task/roll_schedule.h"
 
 /* refine_tol 0: the scheduled solve has no mesh refinement, so the implicit one is compared on the same mesh */
 static const char *yaml =
@@ -83,7 +84,7 @@ static void check_derived(void)
         tldr_error err = {0};
         int e[TLDR_MAX_SCHEDULE], n = 0, same = 0;
         if (tldr_problem_parse_string(text, "derive", &p, &err) == TLDR_OK &&
-            tldr_schedule_derive(&p, e, &n, &err) == TLDR_OK) {
+            tldr_roll_schedule_derive(&p, e, &n, &err) == TLDR_OK) {
             same = n == cases[c].n;
             for (int j = 0; same && j < n; j++) same = e[j] == cases[c].want[j];
         }
@@ -111,17 +112,17 @@ static void note(sched_check *c, double viol, double scale, const char *name, in
     }
 }
 
-static void check_solution(const tldr_solve_report *rep, const tldr_scheduled_report *sr, sched_check *c)
+static void check_solution(const solved *rep, sched_check *c)
 {
     memset(c, 0, sizeof *c);
-    const tldr_model *m = &rep->model;
-    const tldr_consistent_params *cp = &rep->rods;
+    const tldr_model *m = tldr_task_phase_model(rep->task, 0);
+    const tldr_consistent_params *cp = &rep->task->rods;
     const int K = cp->K;
     const double Mg = cp->M * cp->g;
-    for (int j = 0; j < rep->solution.nphases; j++) {
-        const tldr_phase_solution *ps = &rep->solution.phases[j];
-        tldr_phase *ph = tldr_ocp_phase(rep->ocp, j);
-        const int s = sr->entry[j];
+    for (int j = 0; j < rep->res.final.solution.nphases; j++) {
+        const tldr_phase_solution *ps = &rep->res.final.solution.phases[j];
+        const tldr_phase *ph = tldr_ocp_phase_const(rep->res.final.ocp, j);
+        const int s = rep->task->schedule[j];
         for (int q = 0; q < ps->npoints; q++) {
             const double *x = ps->x + (size_t)q * ps->nx, *u = ps->u + (size_t)q * ps->nu, *y = ps->c + (size_t)q * ps->nc;
             for (int i = 0; i < m->nx; i++) {
@@ -155,40 +156,40 @@ static void check_solution(const tldr_solve_report *rep, const tldr_scheduled_re
 }
 
 /* Which rods pushed when: per phase, its pusher, duration, peak lambda and when that phase ran. */
-static void diag_phases(const char *label, const tldr_solve_report *rep, const tldr_scheduled_report *sr)
+static void diag_phases(const char *label, const solved *rep)
 {
-    const int K = rep->rods.K;
-    for (int j = 0; j < rep->solution.nphases; j++) {
-        const tldr_phase_solution *ps = &rep->solution.phases[j];
+    const int K = rep->task->rods.K;
+    const int *entry = rep->task->schedule;
+    for (int j = 0; j < rep->res.final.solution.nphases; j++) {
+        const tldr_phase_solution *ps = &rep->res.final.solution.phases[j];
         double peak = 0, th0 = ps->x[0], th1 = ps->x[(size_t)(ps->npoints - 1) * ps->nx];
-        for (int q = 0; q < ps->npoints && sr->entry[j] >= 0; q++)
-            peak = fmax(peak, ps->u[(size_t)q * ps->nu + tldr_consistent_iu_lambda(K, sr->entry[j])]);
+        for (int q = 0; q < ps->npoints && entry[j] >= 0; q++)
+            peak = fmax(peak, ps->u[(size_t)q * ps->nu + tldr_consistent_iu_lambda(K, entry[j])]);
         tap_diag("%s: phase %d rod %2d  t = [%.4f, %.4f] s  theta = [%.4f, %.4f] rad  peak lambda %.2f N", label, j,
-                 sr->entry[j], ps->t0_s, ps->t0_s + ps->duration_s, th0, th1, peak);
+                 entry[j], ps->t0_s, ps->t0_s + ps->duration_s, th0, th1, peak);
     }
 }
 
-static int solve_scheduled(const char *label, const char *schedule, int N, tldr_solve_report *rep,
-                           tldr_scheduled_report *sr)
+static int solve_scheduled(const char *label, const char *schedule, int N, solved *rep)
 {
     tldr_problem p;
+    memset(rep, 0, sizeof *rep);
     if (!parse(&p, N, "scheduled", schedule, "none")) return 0;
-    tldr_error err = {0};
     double t0 = wall();
-    tldr_status st = tldr_app_solve_scheduled_report(&p, NULL, rep, sr, &err);
+    tldr_status st = solve_problem(&p, rep);
     double dt = wall() - t0;
-    if (!tap_ok(st == TLDR_OK && rep->solved, "%s: solved (%d phases, %d iterations, %.2f s wall)", label,
-                sr->nentries, sr->iterations, dt))
-        tap_diag("%s", err.msg);
+    if (!tap_ok(st == TLDR_OK && rep->res.solved, "%s: solved (%d phases, %d iterations, %.2f s wall)", label,
+                rep->task ? rep->task->nschedule : 0, rep->res.record.iterations, dt))
+        tap_diag("%s", rep->err.msg);
     if (st != TLDR_OK) return 0;
-    const tldr_solution *s = &rep->solution;
+    const tldr_solution *s = &rep->res.final.solution;
     const tldr_phase_solution *last = &s->phases[s->nphases - 1];
     const double *xf = last->x + (size_t)(last->npoints - 1) * last->nx;
-    tap_ok(s->nphases == sr->nentries, "%s: one phase per schedule entry (%d)", label, s->nphases);
+    tap_ok(s->nphases == rep->task->nschedule, "%s: one phase per schedule entry (%d)", label, s->nphases);
     tap_close(xf[0], 0.5, 1e-8, "%s: reaches the target roll", label);
     tap_ok(fabs(xf[1]) < 1e-8, "%s: ends at rest (theta_dot %.2e)", label, xf[1]);
     sched_check c;
-    check_solution(rep, sr, &c);
+    check_solution(rep, &c);
     tap_ok(c.worst_bound <= 1e-6, "%s: every bound holds at the points (worst %.2e of scale: %s)", label,
            c.worst_bound, c.what);
     tap_ok(c.lam_other == 0.0, "%s: only the scheduled rod has lambda > 0 in each phase (others: %.3g N)", label,
@@ -196,8 +197,8 @@ static int solve_scheduled(const char *label, const char *schedule, int N, tldr_
     tap_ok(c.gap_pusher <= 1e-8, "%s: the scheduled rod's gap is 0 in its phase (worst %.2e m)", label, c.gap_pusher);
     tap_ok(c.lam_pusher > 1.0, "%s: the scheduled rods did push (peak %.2f N)", label, c.lam_pusher);
     tap_diag("%s: objective %.9f, final time %.6f s, %d iterations, %.2f s Ipopt", label, s->objective,
-             s->final_time_s, sr->iterations, sr->solve_seconds);
-    diag_phases(label, rep, sr);
+             s->final_time_s, rep->res.record.iterations, rep->res.record.solve_seconds);
+    diag_phases(label, rep);
     return 1;
 }
 
@@ -206,47 +207,49 @@ int main(void)
     const int N = 20;
     check_derived();
 
-    tldr_solve_report rep;
-    tldr_scheduled_report sr;
+    solved rep;
     double obj_auto = NAN, obj_09 = NAN, obj_coast = NAN;
     int it_sched = 0;
-    if (solve_scheduled("scheduled auto", "auto", N, &rep, &sr)) {
-        tap_ok(sr.derived && sr.nentries == 4 && sr.entry[0] == TLDR_SCHEDULE_NONE && sr.entry[1] == 1 &&
-                   sr.entry[2] == 0 && sr.entry[3] == 9,
+    if (solve_scheduled("scheduled auto", "auto", N, &rep)) {
+        const tldr_task *t = rep.task;
+        tap_ok(t->schedule_derived && t->nschedule == 4 && t->schedule[0] == TLDR_SCHEDULE_NONE &&
+                   t->schedule[1] == 1 && t->schedule[2] == 0 && t->schedule[3] == 9,
                "the solve used the derived schedule [none, 1, 0, 9]");
-        obj_auto = rep.solution.objective;
+        obj_auto = rep.res.final.solution.objective;
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
     /* without the early push of rod 1 (already in its window at the start), braking with rod 9 in front */
-    if (solve_scheduled("scheduled [0, 9]", "[0, 9]", N, &rep, &sr)) obj_09 = rep.solution.objective;
-    tldr_solve_report_free(&rep);
+    if (solve_scheduled("scheduled [0, 9]", "[0, 9]", N, &rep)) obj_09 = rep.res.final.solution.objective;
+    solved_free(&rep);
     /* the same, braking by leverage only (a coast) */
-    if (solve_scheduled("scheduled [0, none]", "[0, none]", N, &rep, &sr)) obj_coast = rep.solution.objective;
-    tldr_solve_report_free(&rep);
+    if (solve_scheduled("scheduled [0, none]", "[0, none]", N, &rep)) obj_coast = rep.res.final.solution.objective;
+    solved_free(&rep);
     tap_ok(obj_auto < obj_09 && obj_09 < obj_coast, "rod 1's early push and a braking rod both pay: %.4f < %.4f < "
            "%.4f s", obj_auto, obj_09, obj_coast);
 
     /* contact-implicit, cold (full homotopy) and warm-started from the derived schedule's solution */
     tldr_problem p;
-    tldr_error err = {0};
     double obj_cold = NAN, obj_warm = NAN;
     int it_cold = 0, it_warm = 0;
     if (parse(&p, N, "implicit", "auto", "none")) {
         double t0 = wall();
-        tldr_status st = tldr_app_solve(&p, NULL, &rep, &err);
+        tldr_status st = solve_problem(&p, &rep);
         tap_ok(st == TLDR_OK, "implicit cold: solved (%d iterations over %d homotopy steps, %.2f s wall) %s",
-               rep.solver.iterations, rep.nsteps, wall() - t0, st == TLDR_OK ? "" : err.msg);
-        if (st == TLDR_OK) obj_cold = rep.solution.objective, it_cold = rep.solver.iterations;
-        tldr_solve_report_free(&rep);
+               rep.res.record.iterations, rep.res.record.nsteps, wall() - t0, st == TLDR_OK ? "" : rep.err.msg);
+        if (st == TLDR_OK) obj_cold = rep.res.final.solution.objective, it_cold = rep.res.record.iterations;
+        solved_free(&rep);
     }
     if (parse(&p, N, "implicit", "auto", "scheduled")) {
         double t0 = wall();
-        tldr_status st = tldr_app_solve_scheduled_report(&p, NULL, &rep, &sr, &err);
-        tap_ok(st == TLDR_OK && sr.warm_started && rep.nsteps == 1,
+        tldr_status st = solve_problem(&p, &rep);
+        const tldr_warm_record *w = &rep.res.record.warm;
+        tap_ok(st == TLDR_OK && w->used && rep.res.record.nsteps == 1,
                "implicit warm: one solve at eps_final from the scheduled solution (%d + %d iterations, %.2f s wall) "
-               "%s %s", sr.iterations, rep.solver.iterations, wall() - t0, st == TLDR_OK ? "" : err.msg, sr.note);
-        if (st == TLDR_OK) obj_warm = rep.solution.objective, it_warm = rep.solver.iterations, it_sched = sr.iterations;
-        tldr_solve_report_free(&rep);
+               "%s %s", w->iterations, rep.res.record.iterations, wall() - t0, st == TLDR_OK ? "" : rep.err.msg,
+               w->note);
+        if (st == TLDR_OK)
+            obj_warm = rep.res.final.solution.objective, it_warm = rep.res.record.iterations, it_sched = w->iterations;
+        solved_free(&rep);
     }
     tap_diag("objectives [s]: scheduled auto %.9f, [0, 9] %.9f, [0, none] %.9f; implicit cold %.9f (%d iterations), "
              "implicit warm %.9f (%d iterations + %d scheduled)", obj_auto, obj_09, obj_coast, obj_cold, it_cold,
@@ -267,36 +270,39 @@ int main(void)
     horizon = "4.0";
     const int Ne = 12;
     double e_sched = NAN;
-    if (solve_scheduled("min_effort scheduled auto", "auto", Ne, &rep, &sr)) {
+    if (solve_scheduled("min_effort scheduled auto", "auto", Ne, &rep)) {
+        const tldr_solution *so = &rep.res.final.solution;
         double sum = 0;
-        for (int j = 0; j < rep.solution.nphases; j++) sum += rep.solution.phases[j].duration_s;
-        tap_close(sum, 4.0, 1e-9, "min_effort scheduled: the %d durations sum to the horizon", rep.solution.nphases);
-        e_sched = rep.solution.objective;
+        for (int j = 0; j < so->nphases; j++) sum += so->phases[j].duration_s;
+        tap_close(sum, 4.0, 1e-9, "min_effort scheduled: the %d durations sum to the horizon", so->nphases);
+        e_sched = so->objective;
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&rep);
     double e_cold = NAN, e_warm = NAN;
-    int ie_cold = 0, ie_warm = 0;
+    int ie_cold = 0, ie_warm = 0, ie_sched = 0;
     if (parse(&p, Ne, "implicit", "auto", "none")) {
-        tldr_status st = tldr_app_solve(&p, NULL, &rep, &err);
-        tap_ok(st == TLDR_OK, "min_effort implicit cold: solved (%d iterations) %s", rep.solver.iterations,
-               st == TLDR_OK ? "" : err.msg);
-        if (st == TLDR_OK) e_cold = rep.solution.objective, ie_cold = rep.solver.iterations;
-        tldr_solve_report_free(&rep);
+        tldr_status st = solve_problem(&p, &rep);
+        tap_ok(st == TLDR_OK, "min_effort implicit cold: solved (%d iterations) %s", rep.res.record.iterations,
+               st == TLDR_OK ? "" : rep.err.msg);
+        if (st == TLDR_OK) e_cold = rep.res.final.solution.objective, ie_cold = rep.res.record.iterations;
+        solved_free(&rep);
     }
     if (parse(&p, Ne, "implicit", "auto", "scheduled")) {
-        tldr_status st = tldr_app_solve_scheduled_report(&p, NULL, &rep, &sr, &err);
-        tap_ok(st == TLDR_OK && sr.warm_started, "min_effort implicit warm: solved from the scheduled solution (%d + %d "
-               "iterations) %s %s", sr.iterations, rep.solver.iterations, st == TLDR_OK ? "" : err.msg, sr.note);
-        if (st == TLDR_OK) e_warm = rep.solution.objective, ie_warm = rep.solver.iterations;
-        tldr_solve_report_free(&rep);
+        tldr_status st = solve_problem(&p, &rep);
+        const tldr_warm_record *w = &rep.res.record.warm;
+        tap_ok(st == TLDR_OK && w->used, "min_effort implicit warm: solved from the scheduled solution (%d + %d "
+               "iterations) %s %s", w->iterations, rep.res.record.iterations, st == TLDR_OK ? "" : rep.err.msg, w->note);
+        if (st == TLDR_OK)
+            e_warm = rep.res.final.solution.objective, ie_warm = rep.res.record.iterations, ie_sched = w->iterations;
+        solved_free(&rep);
     }
     tap_diag("min_effort [N^2 s]: scheduled %.9f, implicit cold %.9f (%d iterations), warm %.9f (%d + %d scheduled)",
-             e_sched, e_cold, ie_cold, e_warm, ie_warm, sr.iterations);
+             e_sched, e_cold, ie_cold, e_warm, ie_warm, ie_sched);
     tap_ok(e_cold <= e_sched * (1 + 1e-3), "min_effort: implicit %.6f <= scheduled %.6f", e_cold, e_sched);
     tap_ok(e_warm <= e_cold * (1 + 1e-3), "min_effort: warm %.6f no worse than cold %.6f by more than 1e-3 rel (%+.2e)",
            e_warm, e_cold, e_warm / e_cold - 1);
-    tap_ok(ie_warm + sr.iterations < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
-           "(%d + %d < %d)", sr.iterations, ie_warm, ie_cold);
+    tap_ok(ie_warm + ie_sched < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
+           "(%d + %d < %d)", ie_sched, ie_warm, ie_cold);
     /* through tldr_app_solve, the CLI's entry point: scheduled, then mesh refinement until every constraint holds
      * within 1e-4 of its scale between the points (measured: 80 -> 99 intervals, 9.4e-5, objective 2.79799 ->
      * 2.79768 s) */
@@ -307,9 +313,12 @@ int main(void)
         tldr_problem pr;
         tldr_error e2 = {0};
         int okp = tldr_problem_parse_string(refined, "refined", &pr, &e2) == TLDR_OK;
-        tldr_status st = okp ? tldr_app_solve(&pr, NULL, &rep, &e2) : TLDR_ERR_INPUT;
-        const tldr_refine_record *rr = &rep.refine;
-        tap_ok(st == TLDR_OK && rep.has_sched && rep.sched.derived && rr->npasses >= 1 && rr->final.worst <= 1e-4,
+        memset(&rep, 0, sizeof rep);
+        tldr_status st = okp ? solve_problem(&pr, &rep) : TLDR_ERR_INPUT;
+        if (okp) e2 = rep.err;
+        const tldr_refine_record *rr = &rep.res.record.refine;
+        tap_ok(st == TLDR_OK && rep.task->nschedule && rep.task->schedule_derived && rr->npasses >= 1 &&
+                   rr->final.worst <= 1e-4,
                "scheduled + refinement: %d passes, %d -> %d intervals, worst between points %.2e of scale (%s)",
                rr->npasses, rr->intervals[0], rr->intervals[rr->npasses], rr->final.worst,
                st == TLDR_OK ? rr->final.what : e2.msg);
@@ -317,7 +326,7 @@ int main(void)
             tap_ok(fabs(rr->objective[rr->npasses] - rr->objective[0]) < 1e-2 * rr->objective[0],
                    "the refined schedule's objective stays within 1%% (%.6f -> %.6f s)", rr->objective[0],
                    rr->objective[rr->npasses]);
-        tldr_solve_report_free(&rep);
+        solved_free(&rep);
     }
     return tap_done();
 }

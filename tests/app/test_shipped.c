@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "app/solve.h"
+#include "solve_util.h"
 #include "tap.h"
 
 static const char *const shipped[] = {"roll-ideal", "roll-effort", "leverage", "paper-push", "roll", "obstacle"};
@@ -36,15 +36,14 @@ static double json_number(const char *text, const char *key)
 }
 
 /* Compares the solution's states with the reference CSV (rows = collocation points in phase order). */
-static double schedule_deviation(const tldr_solve_report *rep, const char *csv, int *rows_out)
+static double schedule_deviation(const tldr_solution *s, const char *csv, int *rows_out)
 {
     const char *line = strchr(csv, '\n'); /* skip the header */
     double worst = 0;
     int rows = 0;
     /* column magnitudes first */
-    int nx = rep->solution.phases[0].nx;
+    int nx = s->phases[0].nx;
     double *mag = calloc((size_t)nx, sizeof(double)), *ref = malloc(sizeof(double) * (size_t)nx * 4096);
-    const tldr_solution *s = &rep->solution;
     for (int p = 0; p < s->nphases && line; p++)
         for (int q = 0; q < s->phases[p].npoints && line && rows < 4096; q++, rows++) {
             char *end;
@@ -80,32 +79,32 @@ int main(int argc, char **argv)
         snprintf(path, sizeof path, "%s/problems/%s.yaml", root, shipped[k]);
         tldr_problem p;
         tldr_error err = {0};
-        tldr_solve_report rep;
+        solved rep;
         if (tldr_problem_load(path, &p, &err) != TLDR_OK) {
             tap_ok(0, "%s: loads (%s)", shipped[k], err.msg);
             continue;
         }
-        tldr_status st = tldr_app_solve(&p, NULL, &rep, &err);
-        tap_ok(st == TLDR_OK, "%s: solves with its own settings (%s; %d iterations, %.2f s)", shipped[k], err.msg,
-               rep.solver.iterations, rep.solver.solve_seconds);
+        tldr_status st = solve_problem(&p, &rep);
+        tap_ok(st == TLDR_OK, "%s: solves with its own settings (%s; %d iterations, %.2f s)", shipped[k], rep.err.msg,
+               rep.res.record.iterations, rep.res.record.solve_seconds);
         snprintf(path, sizeof path, "%s/results/%s/reference.json", root, shipped[k]);
         char *json = slurp(path);
         snprintf(path, sizeof path, "%s/results/%s/schedule.csv", root, shipped[k]);
         char *csv = slurp(path);
         tap_ok(json && csv, "%s: committed reference.json and schedule.csv exist", shipped[k]);
         if (st == TLDR_OK && json && csv) {
-            tap_close(rep.solution.objective, json_number(json, "objective"), 1e-6, "%s: objective matches the reference",
+            tap_close(rep.res.final.solution.objective, json_number(json, "objective"), 1e-6, "%s: objective matches the reference",
                       shipped[k]);
             int rows = 0;
-            double dev = schedule_deviation(&rep, csv, &rows);
+            double dev = schedule_deviation(&rep.res.final.solution, csv, &rows);
             int points = 0;
-            for (int ph = 0; ph < rep.solution.nphases; ph++) points += rep.solution.phases[ph].npoints;
+            for (int ph = 0; ph < rep.res.final.solution.nphases; ph++) points += rep.res.final.solution.phases[ph].npoints;
             tap_ok(rows == points && dev <= 1e-4, "%s: schedule matches the reference (%d rows, worst state deviation "
                    "%.2e of its column's magnitude)", shipped[k], rows, dev);
         }
         free(json);
         free(csv);
-        tldr_solve_report_free(&rep);
+        solved_free(&rep);
     }
     return tap_done();
 }

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/solve.h"
+#include "solve_util.h"
 #include "tap.h"
 
 static const char *problems_dir;
@@ -23,16 +23,16 @@ static double solve_file(const char *file, int intervals, int method, int *iters
     }
     if (intervals > 0) p.transcription.intervals = intervals;
     if (method >= 0) p.transcription.method = (tldr_transcription_kind)method;
-    tldr_solve_report rep;
+    solved sv;
     double obj = NAN;
-    if (tldr_app_solve(&p, NULL, &rep, &err) == TLDR_OK) {
-        obj = rep.solution.objective;
-        *iters = rep.solver.iterations;
-        *secs = rep.solver.solve_seconds;
+    if (solve_problem(&p, &sv) == TLDR_OK) {
+        obj = sv.res.final.solution.objective;
+        *iters = sv.res.record.iterations;
+        *secs = sv.res.record.solve_seconds;
     } else {
-        tap_diag("solve %s: %s", file, err.msg);
+        tap_diag("solve %s: %s", file, sv.err.msg);
     }
-    tldr_solve_report_free(&rep);
+    solved_free(&sv);
     return obj;
 }
 

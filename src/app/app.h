@@ -1,0 +1,29 @@
+/* The application layer: what the commands of the CLI do, end to end. The CLI parses arguments and calls one of
+ * these; everything else (loading, building, solving, writing) happens below. Each returns a tldr_status whose
+ * tldr_status_exit_code is the process's exit status, and writes user-facing lines to `out` (results) and `log`
+ * (warnings, progress); either may be NULL. */
+#ifndef TLDR_APP_APP_H
+#define TLDR_APP_APP_H
+
+#include <stdio.h>
+
+#include "core/status.h"
+
+typedef struct tldr_app_solve_options {
+    const char *outdir; /* NULL: results/<name> */
+    int progress;       /* 1: one line per Ipopt iteration on log */
+    FILE *out, *log;
+} tldr_app_solve_options;
+
+/* `tldropt solve FILE`: validates FILE, builds its task, solves it and writes the result files into the output
+ * directory (nothing when anything fails). */
+tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, tldr_error *err);
+
+/* `tldropt check FILE`: validates FILE and prints the fully defaulted problem (itself a valid problem file). */
+tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err);
+
+/* `tldropt paper`: the paper's numbers (printed vs corrected equations) to out, its figures as SVG into outdir
+ * (created if needed; NULL: the table only). */
+tldr_status tldr_app_paper(const char *outdir, FILE *out, tldr_error *err);
+
+#endif

@@ -1,0 +1,89 @@
+/* The solve pipeline (pipeline.h). */
+#include "pipeline/steps.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+void tldr_pipeline_settings_default(tldr_pipeline_settings *s)
+{
+    memset(s, 0, sizeof *s);
+    s->refine = 1;
+}
+
+void tldr_pipeline_solver_settings(const tldr_task *t, const tldr_pipeline_settings *s, tldr_solver_settings *ss)
+{
+    tldr_solver_settings_default(ss);
+    ss->tol = t->solve.tol;
+    ss->max_iter = t->solve.max_iter;
+    ss->print_level = t->solve.print_level;
+    ss->max_cpu_time_s = t->solve.max_cpu_time_s;
+    ss->limited_memory = t->solve.limited_memory;
+    ss->derivative_test = t->solve.derivative_test;
+    ss->progress = s ? s->progress : NULL;
+}
+
+void tldr_pipeline_result_free(tldr_pipeline_result *res)
+{
+    if (!res) return;
+    tldr_stage_output_free(&res->final);
+    memset(res, 0, sizeof *res);
+}
+
+/* The homotopy, from the warm task's solution when there is one (then only its last rung: the warm solution is
+ * already complementary, and the loose rungs would relax it back to the basin the cold homotopy finds), else cold. */
+static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_settings *s, const tldr_solver_settings *ss,
+                                    tldr_pipeline_result *res, tldr_error *err)
+{
+    tldr_solve_record *rec = &res->record;
+    if (t->warm_start) {
+        tldr_solution guess;
+        tldr_status st = tldr_pipeline_warm_guess(t, s, &guess, &rec->warm, err);
+        if (st != TLDR_OK) return st;
+        if (rec->warm.solved) {
+            const tldr_stage_start from = {&guess, NULL, NULL, NULL, NULL, NULL, 0, 0};
+            tldr_error werr = {0};
+            tldr_solve_record tried = *rec;
+            st = tldr_pipeline_homotopy(t, t->nladder > 0 ? t->nladder - 1 : 0, &from, ss, &res->final, &tried, &werr);
+            tldr_solution_free(&guess);
+            if (st == TLDR_OK) {
+                *rec = tried;
+                rec->warm.used = 1;
+                return TLDR_OK;
+            }
+            if (st != TLDR_ERR_NOT_CONVERGED) return tldr_error_set(err, st, "%s", werr.msg);
+            snprintf(rec->warm.note, sizeof rec->warm.note,
+                     "the warm-started implicit solve did not converge (%.150s); solved cold", werr.msg);
+            tldr_stage_output_free(&res->final);
+        }
+    }
+    const tldr_stage_start cold = {0};
+    return tldr_pipeline_homotopy(t, 0, &cold, ss, &res->final, rec, err);
+}
+
+tldr_status tldr_pipeline_run(const tldr_task *t, const tldr_pipeline_settings *s, tldr_pipeline_result *res,
+                              tldr_error *err)
+{
+    memset(res, 0, sizeof *res);
+    tldr_pipeline_settings defaults;
+    if (!s) {
+        tldr_pipeline_settings_default(&defaults);
+        s = &defaults;
+    }
+    snprintf(res->findings.warnings, sizeof res->findings.warnings, "%s", t->warnings);
+    tldr_solver_settings ss;
+    tldr_pipeline_solver_settings(t, s, &ss);
+    tldr_status st = solve_first_mesh(t, s, &ss, res, err);
+    if (st == TLDR_ERR_NOT_CONVERGED && t->failure_hint) t->failure_hint(t, err);
+    if (st == TLDR_OK) {
+        const double eps = t->nladder ? t->ladder[t->nladder - 1] : NAN;
+        st = tldr_pipeline_refine(t, &ss, s->refine ? t->solve.refine_passes : 0, eps, &res->final, &res->record,
+                                  &res->findings, err);
+    }
+    if (st == TLDR_OK && t->post_solve)
+        st = t->post_solve(t, res->final.ocp, &res->final.solution, &res->findings, err);
+    res->record.n_variables = res->final.n;
+    res->record.n_constraints = res->final.m;
+    res->solved = st == TLDR_OK;
+    return st;
+}

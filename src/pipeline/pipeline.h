@@ -1,0 +1,82 @@
+/* The solve pipeline of a task: warm start (another task's solution), the homotopy on the complementarity
+ * relaxation, mesh refinement until the schedule holds between the collocation points, the task's post-solve
+ * reports. Each step is a loop over one solve stage (stage.h).
+ *
+ *     task ──► [warm start: the warm task's stage, mapped by variable names]
+ *          ──► homotopy: a stage per relaxation eps_k, each warm-started from the last (same mesh)
+ *          ──► refinement: check between the points, split the offending intervals, a stage on the new meshes
+ *              from the interpolated solution and multipliers, until below tolerance or out of passes
+ *          ──► post-solve hook (e.g. a climb's step-intrusion check) ──► result */
+#ifndef TLDR_PIPELINE_PIPELINE_H
+#define TLDR_PIPELINE_PIPELINE_H
+
+#include <stdio.h>
+
+#include "pipeline/stage.h"
+
+#define TLDR_MAX_REFINE 20
+
+/* Mesh refinement: one entry per mesh solved, [0] the first. */
+typedef struct tldr_refine_record {
+    int npasses;                            /* re-solves done (0: the first mesh was feasible between points) */
+    int intervals[TLDR_MAX_REFINE + 1];     /* total intervals over the phases */
+    double worst[TLDR_MAX_REFINE + 1];      /* worst relative violation between points on that mesh */
+    int iterations[TLDR_MAX_REFINE + 1];    /* Ipopt iterations of that solve ([0]: the homotopy's total) */
+    double objective[TLDR_MAX_REFINE + 1];
+    tldr_ocp_violation final;               /* where the last mesh is worst between points */
+} tldr_refine_record;
+
+/* What the warm start did (a task with a warm_start task). */
+typedef struct tldr_warm_record {
+    int attempted, solved;    /* the warm task's solve ran / converged */
+    int used;                 /* this task started from its solution (and converged from there) */
+    double objective, final_time_s;
+    int iterations;
+    double solve_seconds;
+    int nphases;
+    double phase_duration_s[TLDR_TASK_MAX_PHASES];
+    char note[256];           /* why the warm start was not used ("" when it was) */
+} tldr_warm_record;
+
+/* Everything the pipeline did, for reports. */
+typedef struct tldr_solve_record {
+    tldr_solver_result last;  /* the last Ipopt solve (status, message) */
+    int iterations;           /* all Ipopt iterations (homotopy and refinement; not the warm task's) */
+    double solve_seconds;     /* wall time inside Ipopt, summed the same way */
+    int n_variables, n_constraints; /* the final NLP */
+    int nsteps;               /* homotopy steps solved (0: a single solve) */
+    double eps[TLDR_TASK_MAX_LADDER];
+    int step_iterations[TLDR_TASK_MAX_LADDER];
+    tldr_refine_record refine;
+    tldr_warm_record warm;
+} tldr_solve_record;
+
+typedef struct tldr_pipeline_settings {
+    FILE *progress;  /* one line per Ipopt iteration (NULL: none) */
+    int refine;      /* 1 (default): refine as the task says; 0: check between the points only */
+} tldr_pipeline_settings;
+
+void tldr_pipeline_settings_default(tldr_pipeline_settings *s);
+
+/* The outcome. Owns the final stage (its ocp and solution). Free with tldr_pipeline_result_free. */
+typedef struct tldr_pipeline_result {
+    int solved;               /* 1: final.solution is the answer */
+    tldr_stage_output final;  /* the last converged stage */
+    tldr_solve_record record;
+    tldr_findings findings;   /* the task's post-solve findings and every warning of the solve */
+} tldr_pipeline_result;
+
+/* Runs the pipeline on t. TLDR_ERR_NOT_CONVERGED when a solve did not converge (the message names the step and
+ * carries the task's hint); res->record says how far it got. res must be freed on every return. */
+tldr_status tldr_pipeline_run(const tldr_task *t, const tldr_pipeline_settings *s, tldr_pipeline_result *res,
+                              tldr_error *err);
+
+void tldr_pipeline_result_free(tldr_pipeline_result *res);
+
+/* The solver settings of a task's first solve (its solver keys, and s's progress stream). */
+void tldr_pipeline_solver_settings(const tldr_task *t, const tldr_pipeline_settings *s, tldr_solver_settings *ss);
+
+/* Total intervals over a solution's phases. */
+int tldr_solution_intervals(const tldr_solution *sol);
+
+#endif

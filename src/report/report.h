@@ -1,0 +1,42 @@
+/* Writers of a solve's result files. Each writer is one file of output, a row of one table (writers.c):
+ * {file name, applies?, write to a stream}. The app opens every file of a result set and calls the writers that
+ * apply; a new output format is one writer file and one row. Writers read the task (names, robot), the pipeline's
+ * record and findings, and the schedule (the solution's columns); never the problem. */
+#ifndef TLDR_REPORT_REPORT_H
+#define TLDR_REPORT_REPORT_H
+
+#include <stdio.h>
+
+#include "pipeline/pipeline.h"
+#include "schedule/schedule.h"
+
+/* What the writers see. */
+typedef struct tldr_report {
+    const tldr_task *task;
+    const tldr_pipeline_result *result; /* solved */
+    tldr_schedule *schedule;             /* of result->final */
+} tldr_report;
+
+typedef struct tldr_writer {
+    const char *file;                                     /* e.g. "schedule.csv" */
+    int (*applies)(const tldr_report *r);                  /* NULL: always */
+    tldr_status (*write)(const tldr_report *r, FILE *f, tldr_error *err);
+} tldr_writer;
+
+/* The table of writers, in the order files are written. */
+const tldr_writer *tldr_report_writers(int *count);
+
+/* A one-line title for plots: "<name>: <model>, <objective>, objective <value> <unit>". */
+void tldr_report_title(const tldr_report *r, char *buf, size_t n);
+
+/* The writers (one file each). */
+tldr_status tldr_write_schedule_csv(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_summary_json(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_reference_json(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_schedule_svg(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_roll_svg(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_rods_svg(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_support_svg(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_motion_svg(const tldr_report *r, FILE *f, tldr_error *err);
+
+#endif

@@ -1,0 +1,20 @@
+/* What each rod of a rod-model schedule did (private to src/report). */
+#ifndef TLDR_REPORT_ROD_USAGE_H
+#define TLDR_REPORT_ROD_USAGE_H
+
+#include "schedule/schedule.h"
+
+#define TLDR_MAX_CONTACTS 16
+
+/* Time intervals with a contact force lambda_i above threshold_N (over all phases, joined across boundaries), peak
+ * |F_i|, peak lambda_i and the largest extension. */
+typedef struct tldr_rod_usage {
+    int ncontacts;
+    double start_s[TLDR_MAX_CONTACTS], end_s[TLDR_MAX_CONTACTS];
+    double peak_force_N, peak_lambda_N, max_extension_m;
+} tldr_rod_usage;
+
+tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N, tldr_rod_usage *usage,
+                              tldr_error *err);
+
+#endif

@@ -1,0 +1,160 @@
+/* Shared rod-phase setup for the rod tasks (see build_roll_rods.c for the formulation). */
+#include "task/rod_phase.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "model/consistent_implicit.h"
+#include "model/product_outputs.h"
+#include "model/step_clearance.h"
+
+void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
+{
+    tldr_consistent_params_default(cp);
+    cp->r = p->robot.radius_m;
+    cp->M = p->robot.mass_kg;
+    cp->I0 = p->robot.inertia_kgm2;
+    cp->g = p->world.gravity_mps2;
+    cp->K = p->robot.rods.count;
+    cp->phase = p->robot.rods.phase_rad;
+    cp->m_r = p->robot.rods.moving_mass_kg;
+    cp->rho0 = p->robot.rods.mass_radius_m;
+    cp->l_max = p->robot.rods.stroke_m;
+    cp->v_max = p->robot.rods.max_speed_mps;
+    cp->F_max = p->robot.rods.max_force_N;
+    cp->mu_s = p->world.friction.sphere;
+    cp->mu_t = p->world.friction.tip;
+    cp->mu_E = p->world.friction.edge;
+    cp->x0 = 0.0;
+    if (p->task.type == TLDR_TASK_CLIMB) {
+        cp->h = p->task.step_height_m;
+        /* the sphere meets the edge after its centre travels step_distance: x_e - sqrt(2 r h - h^2) = step_distance */
+        cp->x_e = p->task.step_distance_m + sqrt(2.0 * cp->r * cp->h - cp->h * cp->h);
+    }
+}
+
+tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_consistent_params *cp, tldr_support_mode mode, int work,
+                                 int step, const tldr_model **top, tldr_error *err)
+{
+    tldr_model made;
+    tldr_status st = tldr_consistent_implicit_create(&made, cp, mode, err);
+    if (st != TLDR_OK) return st;
+    const tldr_model *physics = tldr_task_keep(t, &made, err);
+    if (!physics) return err ? err->code : TLDR_ERR_INVALID;
+    const int K = cp->K;
+    /* products lambda_i * vt_i (a tip may push only while it sticks or slides backward) */
+    tldr_product_def defs[2 * TLDR_CONSISTENT_MAX_RODS];
+    for (int i = 0; i < K; i++) {
+        defs[i] = (tldr_product_def){{TLDR_VAR_CONTROL, tldr_consistent_iu_lambda(K, i)},
+                                     {TLDR_VAR_OUTPUT, tldr_task_out(physics, "vt_%d", i)}, "", "W", 0.0};
+        snprintf(defs[i].name, sizeof defs[i].name, "lam_vt_%d", i);
+        /* positive mechanical power of actuator i, smoothed over 1e-4 of its largest power F_max v_max: the smoothing
+         * adds at most delta/2 per rod (2.5e-4 W for 50 N, 0.1 m/s) to the integrand; sharper fails to converge */
+        defs[K + i] = (tldr_product_def){{TLDR_VAR_OUTPUT, tldr_task_out(physics, "F_%d", i)},
+                                         {TLDR_VAR_STATE, tldr_consistent_ix_ldot(K, i)}, "", "W",
+                                         1e-4 * cp->F_max * cp->v_max};
+        snprintf(defs[K + i].name, sizeof defs[K + i].name, "pos_power_%d", i);
+    }
+    if ((st = tldr_product_model_create(&made, physics, defs, work ? 2 * K : K, err)) != TLDR_OK) return st;
+    const tldr_model *products = tldr_task_keep(t, &made, err);
+    if (!products) return err ? err->code : TLDR_ERR_INVALID;
+    *top = products;
+    if (!step) return TLDR_OK;
+    if ((st = tldr_step_clearance_create(&made, products, cp, mode, 1e-3, err)) != TLDR_OK) return st;
+    *top = tldr_task_keep(t, &made, err);
+    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+}
+
+void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
+{
+    for (int i = 0; i < cp->K; i++) {
+        int c = tldr_task_out(m, "step_clear_%d", i);
+        if (c < 0) continue;
+        ph->c_lo[c] = 0.0;
+        ph->c_scale[c] = cp->r;
+    }
+}
+
+tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
+                                       tldr_task *t, int phase, tldr_phase *ph, const tldr_model *m, tldr_error *err)
+{
+    const int K = cp->K;
+    const double r = cp->r, Mg = cp->M * cp->g;
+    const int lever = p->task.leverage_only;
+    tldr_status st = TLDR_OK;
+    ph->x_scale[0] = 1.0;
+    ph->x_scale[1] = 1.0;
+    for (int i = 0; i < K; i++) {
+        int il = tldr_consistent_ix_l(K, i), iv = tldr_consistent_ix_ldot(K, i);
+        ph->x_lo[il] = 0.0;
+        ph->x_hi[il] = cp->l_max;
+        ph->x_lo[iv] = -cp->v_max;
+        ph->x_hi[iv] = cp->v_max;
+    }
+    /* controls: ldd_i, lambda_i, T_i, then the acceleration theta_ddot */
+    const double lam_max = 10.0 * Mg; /* far above any useful push; keeps the NLP bounded */
+    const double a_ref = cp->v_max * cp->v_max / cp->l_max;
+    for (int i = 0; i < K; i++) {
+        int ia = tldr_consistent_iu_ldd(K, i), il = tldr_consistent_iu_lambda(K, i), it = tldr_consistent_iu_T(K, i);
+        ph->u_scale[ia] = a_ref;
+        ph->u_lo[ia] = -p->robot.rods.max_accel_mps2;
+        ph->u_hi[ia] = p->robot.rods.max_accel_mps2;
+        ph->u_lo[il] = 0.0;
+        ph->u_hi[il] = lever ? 0.0 : lam_max;
+        ph->u_lo[it] = lever ? 0.0 : -cp->mu_t * lam_max;
+        ph->u_hi[it] = lever ? 0.0 : cp->mu_t * lam_max;
+        ph->u_scale[il] = ph->u_scale[it] = Mg;
+        ph->u_guess[il] = ph->u_guess[it] = 0.0;
+    }
+    const int ith = tldr_consistent_implicit_iu_theta_ddot(K, mode), ie = tldr_consistent_implicit_ic_eom_theta();
+    ph->u_scale[ith] = cp->g / r;
+    ph->u_guess[ith] = 0.0;
+    ph->c_lo[ie] = ph->c_hi[ie] = 0.0; /* the equation of motion */
+    ph->c_scale[ie] = Mg * r;
+    /* per-rod path outputs */
+    for (int i = 0; i < K; i++) {
+        int g = tldr_task_out(m, "gap_%d", i), F = tldr_task_out(m, "F_%d", i), lg = tldr_task_out(m, "lamgap_%d", i);
+        int tc = tldr_task_out(m, "tip_cone_m_%d", i), lv = tldr_task_out(m, "lam_vt_%d", i);
+        ph->c_lo[g] = 0.0;
+        ph->c_scale[g] = r;
+        ph->c_lo[F] = -cp->F_max;
+        ph->c_hi[F] = cp->F_max;
+        if (lever) continue;
+        ph->c_lo[tc] = ph->c_hi[tc] = 0.0; /* T_i = mu_t lambda_i */
+        ph->c_scale[tc] = Mg;
+        ph->c_hi[lg] = 1.0; /* set per homotopy step */
+        ph->c_scale[lg] = Mg * r;
+        if ((st = tldr_task_add_relaxed(t, phase, lg, Mg * r, err)) != TLDR_OK) return st;
+        /* lambda_i vt_i <= eps keeps the friction law T = +mu_t lambda on the side where it holds (a pushing tip
+         * slides backward or sticks). Without tip friction (mu_t = 0, T = 0) the sliding direction does not matter,
+         * and the product would only add a complementarity the optimiser must respect for nothing. */
+        if (cp->mu_t == 0) continue;
+        ph->c_hi[lv] = 1.0;
+        ph->c_scale[lv] = Mg * cp->v_max;
+        if ((st = tldr_task_add_relaxed(t, phase, lv, Mg * cp->v_max, err)) != TLDR_OK) return st;
+    }
+    /* what the objectives weight (objective.c): actuator forces, positive powers, the rod accelerations */
+    for (int i = 0; i < K && st == TLDR_OK; i++) {
+        st = tldr_task_add_role(t, phase, TLDR_ROLE_ACTUATOR_FORCE, TLDR_VAR_OUTPUT, tldr_task_out(m, "F_%d", i),
+                                cp->F_max, err);
+        const int pw = tldr_task_out(m, "pos_power_%d", i);
+        if (st == TLDR_OK && pw >= 0)
+            st = tldr_task_add_role(t, phase, TLDR_ROLE_POSITIVE_POWER, TLDR_VAR_OUTPUT, pw, cp->F_max * cp->v_max,
+                                    err);
+        if (st == TLDR_OK)
+            st = tldr_task_add_role(t, phase, TLDR_ROLE_SMOOTHED, TLDR_VAR_CONTROL, tldr_consistent_iu_ldd(K, i), a_ref,
+                                    err);
+    }
+    ph->duration_scale_s = 10.0; /* for a free duration */
+    return st;
+}
+
+void tldr_rod_sphere_support(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
+{
+    const double Mg = cp->M * cp->g;
+    const int ns = tldr_task_out(m, "N_s", 0), cm = tldr_task_out(m, "sphere_cone_m", 0);
+    const int cpi = tldr_task_out(m, "sphere_cone_p", 0);
+    ph->c_lo[ns] = ph->c_lo[cm] = ph->c_lo[cpi] = 0.0;
+    ph->c_scale[ns] = ph->c_scale[cm] = ph->c_scale[cpi] = Mg;
+}

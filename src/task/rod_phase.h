@@ -1,0 +1,30 @@
+/* Shared pieces of the rod tasks (roll, scheduled roll, climb): the model stack of one phase and its rod
+ * constraints. Private to src/task. */
+#ifndef TLDR_TASK_ROD_PHASE_H
+#define TLDR_TASK_ROD_PHASE_H
+
+#include "task/builder.h"
+
+/* Consistent-model parameters from the problem (step geometry included for climbs). */
+void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);
+
+/* The model stack of a rod phase in `mode`, kept by the task: the implicit physics, the product wrapper with
+ * lambda_i vt_i ("lam_vt_i") and, with `work`, the smooth positive power pos(F_i ldot_i) ("pos_power_i" [W]), and for
+ * climbs (`step`) the step-clearance wrapper (src/model/step_clearance.h). *top receives the outermost model. */
+tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_consistent_params *cp, tldr_support_mode mode, int work,
+                                 int step, const tldr_model **top, tldr_error *err);
+
+/* Climbs: every step_clear_i >= 0 in the phase (no tip inside the step). */
+void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
+
+/* Rod bounds and contact constraints of phase `phase` (ph uses `m`): stroke, speed, acceleration and force limits,
+ * gap >= 0, tip friction, relaxed complementarity (registered for the homotopy), the equation of motion, scales,
+ * the roles the objectives weight (forces, positive powers, accelerations) and the free duration's scale.
+ * Support-specific constraints (sphere or edge reaction) are the caller's. */
+tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
+                                       tldr_task *t, int phase, tldr_phase *ph, const tldr_model *m, tldr_error *err);
+
+/* The sphere on flat ground: no lift-off (N_s >= 0) and inside its friction cone. */
+void tldr_rod_sphere_support(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
+
+#endif
