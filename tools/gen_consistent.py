@@ -21,7 +21,8 @@ two kernels, rod(P, alpha, v) with v = (g, zl) (the rod's own outputs, then its 
 glob(P, g) (the body terms b), each as values, values + gradient, and weighted Hessian sum_o W_o d2y_o. They go to
 src/model/consistent_implicit_gen.{h,c}; g = (theta, theta_dot, theta_ddot [, x, x_dot, x_ddot, T_s]).
 
-The generated C needs no Python at build time; re-run this script after changing the physics.
+The generated C needs no Python at build time; after changing the physics run scripts/regen (both generators,
+fixed hash seed) and commit its output; CI runs `scripts/regen --check`.
 """
 import argparse
 import os
