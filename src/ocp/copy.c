@@ -54,3 +54,10 @@ tldr_status tldr_ocp_copy(const tldr_ocp *src, tldr_ocp **out, tldr_error *err)
     *out = o;
     return TLDR_OK;
 }
+
+int tldr_solution_intervals(const tldr_solution *sol)
+{
+    int n = 0;
+    for (int p = 0; p < sol->nphases; p++) n += sol->phases[p].intervals;
+    return n;
+}

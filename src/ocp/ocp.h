@@ -149,6 +149,9 @@ tldr_status tldr_ocp_guess_from(tldr_ocp *ocp, const tldr_solution *src, double 
 
 void tldr_solution_free(tldr_solution *sol);
 
+/* Total intervals over a solution's phases. */
+int tldr_solution_intervals(const tldr_solution *sol);
+
 /* State and control at time t (absolute, s) through the transcription's interpolant: trapezoid — controls linear,
  * states quadratic; Hermite–Simpson — states cubic, controls quadratic. t is clamped into the phase; the phase is the
  * one containing t (the later one at a boundary). x and/or u may be NULL. */

@@ -1,4 +1,6 @@
 /* The solve pipeline (pipeline.h). */
+#include "pipeline/pipeline.h"
+
 #include "pipeline/steps.h"
 
 #include <math.h>
@@ -38,7 +40,9 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
     tldr_solve_record *rec = &res->record;
     if (t->warm_start) {
         tldr_solution guess;
-        tldr_status st = tldr_pipeline_warm_guess(t, s, &guess, &rec->warm, err);
+        tldr_solver_settings wss;
+        tldr_pipeline_solver_settings(t->warm_start, s, &wss);
+        tldr_status st = tldr_pipeline_warm_guess(t, &wss, &guess, &rec->warm, err);
         if (st != TLDR_OK) return st;
         if (rec->warm.solved) {
             const tldr_stage_start from = {&guess, NULL, NULL, NULL, NULL, NULL, 0, 0};

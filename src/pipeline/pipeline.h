@@ -12,44 +12,8 @@
 
 #include <stdio.h>
 
+#include "pipeline/record.h"
 #include "pipeline/stage.h"
-
-#define TLDR_MAX_REFINE 20
-
-/* Mesh refinement: one entry per mesh solved, [0] the first. */
-typedef struct tldr_refine_record {
-    int npasses;                            /* re-solves done (0: the first mesh was feasible between points) */
-    int intervals[TLDR_MAX_REFINE + 1];     /* total intervals over the phases */
-    double worst[TLDR_MAX_REFINE + 1];      /* worst relative violation between points on that mesh */
-    int iterations[TLDR_MAX_REFINE + 1];    /* Ipopt iterations of that solve ([0]: the homotopy's total) */
-    double objective[TLDR_MAX_REFINE + 1];
-    tldr_ocp_violation final;               /* where the last mesh is worst between points */
-} tldr_refine_record;
-
-/* What the warm start did (a task with a warm_start task). */
-typedef struct tldr_warm_record {
-    int attempted, solved;    /* the warm task's solve ran / converged */
-    int used;                 /* this task started from its solution (and converged from there) */
-    double objective, final_time_s;
-    int iterations;
-    double solve_seconds;
-    int nphases;
-    double phase_duration_s[TLDR_TASK_MAX_PHASES];
-    char note[256];           /* why the warm start was not used ("" when it was) */
-} tldr_warm_record;
-
-/* Everything the pipeline did, for reports. */
-typedef struct tldr_solve_record {
-    tldr_solver_result last;  /* the last Ipopt solve (status, message) */
-    int iterations;           /* all Ipopt iterations (homotopy and refinement; not the warm task's) */
-    double solve_seconds;     /* wall time inside Ipopt, summed the same way */
-    int n_variables, n_constraints; /* the final NLP */
-    int nsteps;               /* homotopy steps solved (0: a single solve) */
-    double eps[TLDR_TASK_MAX_LADDER];
-    int step_iterations[TLDR_TASK_MAX_LADDER];
-    tldr_refine_record refine;
-    tldr_warm_record warm;
-} tldr_solve_record;
 
 typedef struct tldr_pipeline_settings {
     FILE *progress;  /* one line per Ipopt iteration (NULL: none) */
@@ -75,8 +39,5 @@ void tldr_pipeline_result_free(tldr_pipeline_result *res);
 
 /* The solver settings of a task's first solve (its solver keys, and s's progress stream). */
 void tldr_pipeline_solver_settings(const tldr_task *t, const tldr_pipeline_settings *s, tldr_solver_settings *ss);
-
-/* Total intervals over a solution's phases. */
-int tldr_solution_intervals(const tldr_solution *sol);
 
 #endif

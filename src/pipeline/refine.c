@@ -43,12 +43,6 @@ static tldr_status split_meshes(const tldr_solution *sol, const double *viol, do
     return TLDR_OK;
 }
 
-int tldr_solution_intervals(const tldr_solution *sol)
-{
-    int n = 0;
-    for (int p = 0; p < sol->nphases; p++) n += sol->phases[p].intervals;
-    return n;
-}
 
 /* Worst violation between the points of cur, per interval into *viol (reallocated to the interval count). */
 static tldr_status check(const tldr_task *t, tldr_stage_output *cur, double **viol, tldr_ocp_violation *worst,

@@ -2,7 +2,10 @@
 #ifndef TLDR_PIPELINE_STEPS_H
 #define TLDR_PIPELINE_STEPS_H
 
-#include "pipeline/pipeline.h"
+#include <stdio.h>
+
+#include "pipeline/record.h"
+#include "pipeline/stage.h"
 
 /* The homotopy from ladder rung `first` (0: all of it) on the task's first meshes, started from `start`; a task
  * without relaxed outputs is one stage. *out holds the last converged stage (or the failed one). */
@@ -16,9 +19,10 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
 tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings *ss, int passes, double eps,
                                  tldr_stage_output *cur, tldr_solve_record *rec, tldr_findings *f, tldr_error *err);
 
-/* Solves the task's warm-start task and maps its solution onto the task's variables (by name) into *guess (free
- * with tldr_solution_free). TLDR_OK with w->solved = 0 and a note when the warm solve fails. */
-tldr_status tldr_pipeline_warm_guess(const tldr_task *t, const tldr_pipeline_settings *s, tldr_solution *guess,
+/* Solves the task's warm-start task (with its own solver settings ss) and maps its solution onto the task's variables
+ * (by name) into *guess (free with tldr_solution_free). TLDR_OK with w->solved = 0 and a note when the warm solve
+ * does not converge. */
+tldr_status tldr_pipeline_warm_guess(const tldr_task *t, const tldr_solver_settings *ss, tldr_solution *guess,
                                      tldr_warm_record *w, tldr_error *err);
 
 #endif

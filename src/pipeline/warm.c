@@ -69,18 +69,16 @@ static tldr_status map_solution(const tldr_solution *src, const tldr_ocp *src_oc
     return TLDR_OK;
 }
 
-tldr_status tldr_pipeline_warm_guess(const tldr_task *t, const tldr_pipeline_settings *s, tldr_solution *guess,
+tldr_status tldr_pipeline_warm_guess(const tldr_task *t, const tldr_solver_settings *ss, tldr_solution *guess,
                                      tldr_warm_record *w, tldr_error *err)
 {
     memset(guess, 0, sizeof *guess);
     memset(w, 0, sizeof *w);
     const tldr_task *wt = t->warm_start;
     w->attempted = 1;
-    tldr_solver_settings ss;
-    tldr_pipeline_solver_settings(wt, s, &ss);
     tldr_stage_output out;
     tldr_error werr = {0};
-    tldr_status st = tldr_stage_solve(wt, NULL, NAN, NULL, &ss, &out, &werr);
+    tldr_status st = tldr_stage_solve(wt, NULL, NAN, NULL, ss, &out, &werr);
     w->iterations = out.solver.iterations;
     w->solve_seconds = out.solver.solve_seconds;
     if (st != TLDR_OK) {
