@@ -25,6 +25,10 @@ sundials_dep = declare_dependency(dependencies : [
 
 inc = include_directories('src')
 
+# `meson test -C build` runs the fast suite; the long regression solves are in suite `slow`
+# (`meson test -C build --suite slow`), which CI runs too.
+add_test_setup('default', exclude_suites : ['slow'], is_default : true)
+
 subdir('src')
 # The executable is built at the top of the build directory (build/tldropt), the path README.md names.
 tldropt_exe = executable('tldropt', 'src/cli/main.c', dependencies : [app_dep], install : true)

@@ -1,4 +1,6 @@
-# tests for the solve path (task builders, pipeline, report writers)
+# tests for the solve path (task builders, pipeline, report writers). The long solves are in suite `slow`, which
+# `meson test -C build` leaves out (the default setup, meson.build) and `meson test -C build --suite slow` runs;
+# each timeout is at least 3x the test's measured time on the 2-core reference machine.
 # The solve tests run without meson's MALLOC_PERTURB_ (it makes glibc fill every allocation, and MUMPS allocates its
 # large workspaces at every factorisation: the refined obstacle took 536 s instead of 117 s, with the same result to
 # the last digit). The unit tests of the lower layers keep it; ASan/UBSan cover memory errors here.
@@ -10,14 +12,14 @@ test('solve_roll', executable('test_solve_roll', 'test_solve_roll.c', include_di
 test('paper_cmd', executable('test_paper_cmd', 'test_paper_cmd.c', include_directories : test_inc,
   dependencies : solve_deps), protocol : 'tap', suite : 'report')
 test('rod_tasks', executable('test_rod_tasks', 'test_rod_tasks.c', include_directories : test_inc,
-  dependencies : solve_deps), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
+  dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 600)
 test('paper_roll', executable('test_paper_roll', 'test_paper_roll.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root() / 'problems'], protocol : 'tap',
-  suite : 'app', env : solve_env, timeout : 300)
+  suite : ['app', 'slow'], env : solve_env, timeout : 300)
 test('climb', executable('test_climb', 'test_climb.c', include_directories : test_inc,
-  dependencies : solve_deps), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
+  dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 300)
 test('shipped', executable('test_shipped', 'test_shipped.c', include_directories : test_inc,
-  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', env : solve_env,
-  timeout : 600)
+  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : ['app', 'slow'], env : solve_env,
+  timeout : 1200)
 test('scheduled', executable('test_scheduled', 'test_scheduled.c', include_directories : test_inc,
-  dependencies : solve_deps), protocol : 'tap', suite : 'app', env : solve_env, timeout : 300)
+  dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 600)
