@@ -110,6 +110,17 @@ typedef struct tldr_problem {
     struct {
         double max_force_N; /* limits.max_force > 0 [N], required for ideal-push (rods use robot.rods.max_force) */
         tldr_src_loc max_force_loc;
+        /* Margins of a rod schedule, so that it survives what the rigid model leaves out (docs/problem-format.md): */
+        double min_shell_force;    /* limits.min_shell_force: the shell's normal force while rolling >= this fraction
+                                      of the robot's weight M g; default 0.1 */
+        double min_edge_force;     /* limits.min_edge_force: the edge's normal force while pivoting >= this fraction
+                                      of M g; default 0.1 */
+        double friction_margin;    /* limits.friction_margin in [0, 1): friction use |T| / (mu N) <= 1 - margin at the
+                                      shell and the edge; default 0.1 */
+        double touchdown_speed_mps; /* limits.touchdown_speed >= 0: fastest approach of a rod tip to the ground when it
+                                       touches down [m/s]; default 0.02 */
+        double touchdown_time_s;   /* limits.touchdown_time > 0: the approach slows as gap / touchdown_time before
+                                      touch-down [s]; default 0.02 */
     } limits;
 
     tldr_objective_kind objective; /* objective, default min_time */

@@ -62,6 +62,11 @@ void tldr_problem_defaults(tldr_problem *p)
     p->task.distance_m = NAN;
     p->model = TLDR_MODEL_IDEAL_PUSH;
     p->limits.max_force_N = NAN;
+    p->limits.min_shell_force = 0.1;
+    p->limits.min_edge_force = 0.1;
+    p->limits.friction_margin = 0.1;
+    p->limits.touchdown_speed_mps = 0.02;
+    p->limits.touchdown_time_s = 0.02;
     p->objective = TLDR_OBJ_MIN_TIME;
     p->horizon_s = TLDR_DEFAULT_HORIZON_S;
     p->transcription.method = TLDR_TRANS_TRAPEZOID;

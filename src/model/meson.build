@@ -6,6 +6,7 @@ model_sources = files(
   'ideal_push.c',
   'product_outputs.c',
   'step_clearance.c',
+  'tip_approach.c',
   'clock_state.c',
   'geometry.c',
   'paper.c',

@@ -7,8 +7,8 @@
  *      conserved (model.md §4.4, src/model/consistent_impact.h), a jump map from R's last state to E's first;
  *      with task.arrive_at_rest the sphere must arrive at rest and the states are continuous instead.
  *   E: pivot angle phi = phi0 - (theta - theta_e) from phi0 down to >= 0 (phi = 0: the sphere touches the top);
- *      the sphere must stay off the lower ground (sphere_clear >= 0), the edge must push (R_n >= 0) within its
- *      friction cone (|R_t| <= mu_E R_n); rods push on the LOWER ground behind the step only (gap_i is measured to
+ *      the sphere must stay off the lower ground (sphere_clear >= 0), the edge must push (R_n >= min_edge_force
+ *      M g) within its friction cone (|R_t| <= (1 - friction_margin) mu_E R_n); rods push on the LOWER ground behind the step only (gap_i is measured to
  *      y = 0; a forward rod reaching over the step top is not modelled and must be checked in the motion plot).
  *   End: phi = 0 (the sphere lands on the top: climbed), theta_dot >= 0, and x_cm >= x_e + margin. Ending
  *      earlier (phi > 0) with the CoM beyond the edge is impossible with light rods: the rods' mass shift is
@@ -154,7 +154,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
     t->margin_m = p->task.margin_m;
     t->failure_hint = climb_hint;
     t->post_solve = step_check;
-    const int K = cp.K, rolls = p->task.step_distance_m > 0, work = p->objective == TLDR_OBJ_MIN_WORK;
+    const int K = cp.K, rolls = p->task.step_distance_m > 0;
     if (rolls && p->objective != TLDR_OBJ_MIN_TIME)
         return tldr_error_set(err, TLDR_ERR_INPUT,
                               "%s: objective %s with task.step_distance > 0 is not supported yet (the two phases would "
@@ -165,7 +165,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
 
     if (rolls) { /* phase R: roll to the edge */
         const tldr_model *m;
-        if ((st = tldr_rod_model_stack(t, &cp, TLDR_SUPPORT_ROLL, work, 1, &m, err)) != TLDR_OK)
+        if ((st = tldr_rod_model_stack(t, p, &cp, TLDR_SUPPORT_ROLL, 1, &m, err)) != TLDR_OK)
             return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
         tldr_phase *ph;
         st = tldr_task_add_phase(t, m, "roll to the edge", TLDR_SUPPORT_ROLL, p->transcription.intervals, &ph, err);
@@ -178,7 +178,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
         ph->xf_lo[1] = 0.0; /* rolling forward (or at rest) into the edge */
         if (p->task.arrive_at_rest) ph->xf_hi[1] = 0.0;
         ph->x_scale[0] = fmax(theta_e, 1.0);
-        tldr_rod_sphere_support(&cp, ph, m);
+        tldr_rod_sphere_support(p, &cp, ph, m);
         ph->duration_guess_s = 5.0;
         ph->x_guess0[0] = 0.0;
         ph->x_guessf[0] = theta_e;
@@ -188,7 +188,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
 
     /* phase E: pivot on the edge */
     const tldr_model *mdl;
-    if ((st = tldr_rod_model_stack(t, &cp, TLDR_SUPPORT_EDGE, work, 1, &mdl, err)) != TLDR_OK)
+    if ((st = tldr_rod_model_stack(t, p, &cp, TLDR_SUPPORT_EDGE, 1, &mdl, err)) != TLDR_OK)
         return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     tldr_phase *ph;
     st = tldr_task_add_phase(t, mdl, "pivot on the edge", TLDR_SUPPORT_EDGE, p->transcription.intervals, &ph, err);
@@ -216,7 +216,8 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
     int sc = tldr_task_out(mdl, "sphere_clear", 0), xc = tldr_task_out(mdl, "x_cm", 0);
     if (rn < 0 || em < 0 || ep < 0 || sc < 0 || xc < 0)
         return tldr_error_set(err, TLDR_ERR_INVALID, "climb: the edge model lacks R_n, edge cones, sphere_clear or x_cm");
-    ph->c_lo[rn] = ph->c_lo[em] = ph->c_lo[ep] = 0.0;
+    ph->c_lo[em] = ph->c_lo[ep] = 0.0; /* the cones carry limits.friction_margin (rod_phase.h) */
+    ph->c_lo[rn] = p->limits.min_edge_force * Mg; /* the edge carries the sphere, with a margin */
     ph->c_scale[rn] = ph->c_scale[em] = ph->c_scale[ep] = Mg;
     ph->c_lo[sc] = 0.0;
     ph->c_scale[sc] = cp.r;

@@ -38,7 +38,7 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
     tldr_consistent_params cp;
     tldr_rod_params_of(p, &cp);
     const tldr_model *m;
-    tldr_status st = tldr_rod_model_stack(t, &cp, TLDR_SUPPORT_ROLL, p->objective == TLDR_OBJ_MIN_WORK, 0, &m, err);
+    tldr_status st = tldr_rod_model_stack(t, p, &cp, TLDR_SUPPORT_ROLL, 0, &m, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     t->has_rods = 1;
     t->rods = cp;
@@ -62,7 +62,7 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
         ph->x0_lo[iv] = ph->x0_hi[iv] = 0.0;
         if (p->task.end_at_rest) ph->xf_lo[iv] = ph->xf_hi[iv] = 0.0;
     }
-    tldr_rod_sphere_support(&cp, ph, m);
+    tldr_rod_sphere_support(p, &cp, ph, m);
     ph->duration_guess_s = fmin(10.0, p->horizon_s); /* for a free final time */
     /* initial guess: a steady roll */
     const double T0 = tldr_task_expected_duration(t, ph->duration_guess_s);

@@ -104,7 +104,7 @@ static tldr_status schedule_phase(const tldr_problem *p, const tldr_consistent_p
         ph->x_guessf[xl] = i == pusher || i == next ? ground_extension(cp, i, b[j + 1]) : 0.0;
         ph->x_guess0[tldr_consistent_ix_ldot(K, i)] = ph->x_guessf[tldr_consistent_ix_ldot(K, i)] = 0.0;
     }
-    tldr_rod_sphere_support(cp, ph, m);
+    tldr_rod_sphere_support(p, cp, ph, m);
     ph->x_scale[0] = fmax(target, 1.0);
     /* durations free in [TLDR_SCHED_MIN_PHASE_S, horizon]; fixed total time through the clock state */
     double t0 = 0.0;
@@ -155,7 +155,7 @@ tldr_status tldr_build_roll_scheduled(tldr_task *t, const tldr_problem *p, tldr_
                                   p->source_path, j, entry[j], cp.K - 1);
     /* the contact-implicit roll's model stack, wrapped with the clock */
     const tldr_model *rods;
-    st = tldr_rod_model_stack(t, &cp, TLDR_SUPPORT_ROLL, p->objective == TLDR_OBJ_MIN_WORK, 0, &rods, err);
+    st = tldr_rod_model_stack(t, p, &cp, TLDR_SUPPORT_ROLL, 0, &rods, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     tldr_model made;
     if ((st = tldr_clock_model_create(&made, rods, err)) != TLDR_OK) return st;

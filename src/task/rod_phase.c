@@ -8,6 +8,7 @@
 #include "model/consistent_implicit.h"
 #include "model/product_outputs.h"
 #include "model/step_clearance.h"
+#include "model/tip_approach.h"
 
 void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
 {
@@ -34,11 +35,16 @@ void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
     }
 }
 
-tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_consistent_params *cp, tldr_support_mode mode, int work,
-                                 int step, const tldr_model **top, tldr_error *err)
+tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp,
+                                 tldr_support_mode mode, int step, const tldr_model **top, tldr_error *err)
 {
+    const int work = p->objective == TLDR_OBJ_MIN_WORK;
+    /* mu_s and mu_E enter modes R and E only through the cone outputs: reduced there, they give the margin */
+    tldr_consistent_params cone = *cp;
+    cone.mu_s *= 1.0 - p->limits.friction_margin;
+    cone.mu_E *= 1.0 - p->limits.friction_margin;
     tldr_model made;
-    tldr_status st = tldr_consistent_implicit_create(&made, cp, mode, err);
+    tldr_status st = tldr_consistent_implicit_create(&made, &cone, mode, err);
     if (st != TLDR_OK) return st;
     const tldr_model *physics = tldr_task_keep(t, &made, err);
     if (!physics) return err ? err->code : TLDR_ERR_INVALID;
@@ -57,11 +63,15 @@ tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_consistent_params *cp,
         snprintf(defs[K + i].name, sizeof defs[K + i].name, "pos_power_%d", i);
     }
     if ((st = tldr_product_model_create(&made, physics, defs, work ? 2 * K : K, err)) != TLDR_OK) return st;
-    const tldr_model *products = tldr_task_keep(t, &made, err);
-    if (!products) return err ? err->code : TLDR_ERR_INVALID;
-    *top = products;
-    if (!step) return TLDR_OK;
-    if ((st = tldr_step_clearance_create(&made, products, cp, mode, 1e-3, err)) != TLDR_OK) return st;
+    *top = tldr_task_keep(t, &made, err);
+    if (!*top) return err ? err->code : TLDR_ERR_INVALID;
+    if (step) {
+        if ((st = tldr_step_clearance_create(&made, *top, cp, mode, 1e-3, err)) != TLDR_OK) return st;
+        if (!(*top = tldr_task_keep(t, &made, err))) return err ? err->code : TLDR_ERR_INVALID;
+    }
+    st = tldr_tip_approach_create(&made, *top, cp, mode, p->limits.touchdown_time_s, p->limits.touchdown_speed_mps,
+                                  err);
+    if (st != TLDR_OK) return st;
     *top = tldr_task_keep(t, &made, err);
     return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
 }
@@ -134,6 +144,13 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         ph->c_scale[lv] = Mg * cp->v_max;
         if ((st = tldr_task_add_relaxed(t, phase, lv, Mg * cp->v_max, err)) != TLDR_OK) return st;
     }
+    /* soft touch-downs: land_i = vn_i + v_touch + gap_i / tau >= 0 (src/model/tip_approach.h) */
+    for (int i = 0; i < K; i++) {
+        const int land = tldr_task_out(m, "land_%d", i);
+        if (land < 0) continue;
+        ph->c_lo[land] = 0.0;
+        ph->c_scale[land] = cp->v_max;
+    }
     /* what the objectives weight (objective.c): actuator forces, positive powers, the rod accelerations */
     for (int i = 0; i < K && st == TLDR_OK; i++) {
         st = tldr_task_add_role(t, phase, TLDR_ROLE_ACTUATOR_FORCE, TLDR_VAR_OUTPUT, tldr_task_out(m, "F_%d", i),
@@ -150,11 +167,13 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
     return st;
 }
 
-void tldr_rod_sphere_support(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
+void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
+                             const tldr_model *m)
 {
     const double Mg = cp->M * cp->g;
     const int ns = tldr_task_out(m, "N_s", 0), cm = tldr_task_out(m, "sphere_cone_m", 0);
     const int cpi = tldr_task_out(m, "sphere_cone_p", 0);
-    ph->c_lo[ns] = ph->c_lo[cm] = ph->c_lo[cpi] = 0.0;
+    ph->c_lo[cm] = ph->c_lo[cpi] = 0.0;
+    ph->c_lo[ns] = p->limits.min_shell_force * Mg;
     ph->c_scale[ns] = ph->c_scale[cm] = ph->c_scale[cpi] = Mg;
 }

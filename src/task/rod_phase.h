@@ -8,11 +8,13 @@
 /* Consistent-model parameters from the problem (step geometry included for climbs). */
 void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);
 
-/* The model stack of a rod phase in `mode`, kept by the task: the implicit physics, the product wrapper with
- * lambda_i vt_i ("lam_vt_i") and, with `work`, the smooth positive power pos(F_i ldot_i) ("pos_power_i" [W]), and for
- * climbs (`step`) the step-clearance wrapper (src/model/step_clearance.h). *top receives the outermost model. */
-tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_consistent_params *cp, tldr_support_mode mode, int work,
-                                 int step, const tldr_model **top, tldr_error *err);
+/* The model stack of a rod phase in `mode`, kept by the task: the implicit physics (its friction cones with the
+ * coefficients reduced by limits.friction_margin, so |T| <= (1 - margin) mu N), the product wrapper with
+ * lambda_i vt_i ("lam_vt_i") and, for min_work, the smooth positive power pos(F_i ldot_i) ("pos_power_i" [W]); for
+ * climbs (`step`) the step-clearance wrapper (src/model/step_clearance.h); and the tip-approach wrapper
+ * (src/model/tip_approach.h: vn_i, land_i). *top receives the outermost model. */
+tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp,
+                                 tldr_support_mode mode, int step, const tldr_model **top, tldr_error *err);
 
 /* Climbs: every step_clear_i >= 0 in the phase (no tip inside the step). */
 void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
@@ -24,7 +26,9 @@ void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph
 tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
                                        tldr_task *t, int phase, tldr_phase *ph, const tldr_model *m, tldr_error *err);
 
-/* The sphere on flat ground: no lift-off (N_s >= 0) and inside its friction cone. */
-void tldr_rod_sphere_support(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
+/* The sphere on flat ground: it carries at least limits.min_shell_force of the weight (no lift-off, with a
+ * margin) and stays inside its friction cone (with limits.friction_margin). */
+void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
+                             const tldr_model *m);
 
 #endif

@@ -4,6 +4,8 @@ test('ideal_push', executable('test_ideal_push', 'test_ideal_push.c', include_di
   dependencies : [model_dep]), protocol : 'tap', suite : 'model')
 test('product_outputs', executable('test_product_outputs', 'test_product_outputs.c',
   include_directories : test_inc, dependencies : [model_dep]), protocol : 'tap', suite : 'model')
+test('tip_approach', executable('test_tip_approach', 'test_tip_approach.c',
+  include_directories : test_inc, dependencies : [model_dep]), protocol : 'tap', suite : 'model')
 test('step_clearance', executable('test_step_clearance', 'test_step_clearance.c',
   include_directories : test_inc, dependencies : [model_dep]), protocol : 'tap', suite : 'model')
 # --- end core block ---

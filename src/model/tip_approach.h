@@ -1,0 +1,22 @@
+/* A model wrapper that appends, for each rod of a consistent-model robot, how fast its tip approaches the flat ground
+ * and a soft touch-down margin:
+ *
+ *   vn_i   = d gap_i / dt  [m/s]                              (the tip's vertical velocity; < 0: approaching)
+ *   land_i = vn_i + v_touch + gap_i / tau_land  [m/s] >= 0    (what the OCP bounds)
+ *
+ * With land_i >= 0 a tip may approach the ground no faster than v_touch + gap / tau_land: it slows as the gap
+ * closes and touches down at v_touch at most, instead of hitting it (the rigid model has no cost for an impact, so
+ * without this an optimum uses them). gap_i = C_y - (r + l_i) cos zeta_i with the centre C of mode R (rolling, C_y =
+ * r) or E (pivoting on the edge, C_y = h + r cos phi), as in consistent.h. Exact derivatives (hand-derived; FD-tested
+ * in tests/model/test_tip_approach.c). */
+#ifndef TLDR_MODEL_TIP_APPROACH_H
+#define TLDR_MODEL_TIP_APPROACH_H
+
+#include "model/consistent.h"
+
+/* Wraps `inner` (a consistent-model phase of `mode` R or E with parameters p; borrowed, must outlive out).
+ * tau_land_s > 0, v_touch_mps >= 0. */
+tldr_status tldr_tip_approach_create(tldr_model *out, const tldr_model *inner, const tldr_consistent_params *p,
+                                     tldr_support_mode mode, double tau_land_s, double v_touch_mps, tldr_error *err);
+
+#endif
