@@ -84,8 +84,8 @@ tldr_status tldr_pipeline_run(const tldr_task *t, const tldr_pipeline_settings *
         st = tldr_pipeline_refine(t, &ss, s->refine ? t->solve.refine_passes : 0, eps, &res->final, &res->record,
                                   &res->findings, err);
     }
-    if (st == TLDR_OK && t->post_solve)
-        st = t->post_solve(t, res->final.ocp, &res->final.solution, &res->findings, err);
+    for (int k = 0; k < t->npost && st == TLDR_OK; k++)
+        st = t->post_solve[k](t, res->final.ocp, &res->final.solution, &res->findings, err);
     res->record.n_variables = res->final.n;
     res->record.n_constraints = res->final.m;
     res->solved = st == TLDR_OK;

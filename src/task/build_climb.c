@@ -153,7 +153,8 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
     t->climb = 1;
     t->margin_m = p->task.margin_m;
     t->failure_hint = climb_hint;
-    t->post_solve = step_check;
+    t->post_solve[t->npost++] = step_check;
+    t->post_solve[t->npost++] = tldr_rod_energy_report;
     const int K = cp.K, rolls = p->task.step_distance_m > 0;
     if (rolls && p->objective != TLDR_OBJ_MIN_TIME)
         return tldr_error_set(err, TLDR_ERR_INPUT,

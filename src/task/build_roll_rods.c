@@ -42,6 +42,7 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
     if (st != TLDR_OK) return tldr_error_prefix(err, "%s: robot.rods: ", p->source_path);
     t->has_rods = 1;
     t->rods = cp;
+    t->post_solve[t->npost++] = tldr_rod_energy_report;
     const int K = cp.K;
     tldr_phase *ph;
     if ((st = tldr_task_add_phase(t, m, "roll", TLDR_SUPPORT_ROLL, p->transcription.intervals, &ph, err)) != TLDR_OK)

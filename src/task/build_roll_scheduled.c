@@ -164,6 +164,7 @@ tldr_status tldr_build_roll_scheduled(tldr_task *t, const tldr_problem *p, tldr_
     t->clock_state = m->nx - 1;
     t->has_rods = 1;
     t->rods = cp;
+    t->post_solve[t->npost++] = tldr_rod_energy_report;
     t->nschedule = n;
     for (int j = 0; j < n; j++) t->schedule[j] = entry[j];
     t->schedule_derived = !p->contact.schedule_given;

@@ -31,4 +31,13 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
 void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
                              const tldr_model *m);
 
+/* Post-solve hook of rod tasks: the energy balance of the schedule, sampled through the interpolant at 20 points per
+ * interval (findings group "energy", all in J): delta_E (kinetic + potential, end minus start), actuator_work
+ * (integral of sum F_i ldot_i), tip_friction_work (sum T_i vt_i), tip_normal_work (sum lambda_i vn_i: 0 for a tip that
+ * only pushes where it touches), impact (the jumps of E between phases), residual (delta_E minus all of these:
+ * what the dynamics miss between the collocation points), and residual_fraction (residual over the integral of
+ * |sum F_i ldot_i|). */
+tldr_status tldr_rod_energy_report(const tldr_task *t, const tldr_ocp *ocp, const tldr_solution *sol,
+                                   tldr_findings *f, tldr_error *err);
+
 #endif

@@ -144,7 +144,8 @@ struct tldr_task {
     tldr_task *warm_start;
 
     tldr_task_failure_hint failure_hint;
-    tldr_task_post_solve post_solve;
+    int npost;
+    tldr_task_post_solve post_solve[4]; /* run in order after a solve */
     char warnings[1024]; /* pre-solve physics warnings ("" if none) */
 };
 

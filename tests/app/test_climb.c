@@ -99,7 +99,7 @@ int main(void)
             }
         }
         tldr_findings forced = {0};
-        int okc = rep.task->post_solve(rep.task, rep.res.final.ocp, &rep.res.final.solution, &forced, &err) == TLDR_OK;
+        int okc = rep.task->post_solve[0](rep.task, rep.res.final.ocp, &rep.res.final.solution, &forced, &err) == TLDR_OK;
         const double depth = finding(&forced, "step_intrusion", "depth_m");
         const double rod = finding(&forced, "step_intrusion", "rod");
         tap_ok(okc && want > 1e-3 && depth >= want - 1e-12 && rod >= 0 && strstr(forced.warnings, "into the step"),
