@@ -1,5 +1,7 @@
 # One static library per layer; order follows the dependency direction.
 subdir('core')
+subdir('firmware')
+subdir('export')
 subdir('model')
 subdir('plot')
 subdir('io')

@@ -1,6 +1,8 @@
 # Every test is a TAP program (tests/tap.h). Tests mirror the source folders.
 test_inc = include_directories('.')
 subdir('core')
+subdir('firmware')
+subdir('export')
 subdir('model')
 subdir('io')
 subdir('ocp')
