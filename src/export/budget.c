@@ -245,9 +245,9 @@ tldr_status tldr_export_judge(const tldr_export_table *t, const tldr_export_sour
 void tldr_export_budget_print(const tldr_export_budget *b, FILE *f, const char *prefix)
 {
     if (!prefix) prefix = "";
-    fprintf(f, "%stable: %d rods, %d samples at %g Hz (tick %u us), %d events, %zu bytes, CRC-32 0x%08x\n", prefix,
-            b->rods, b->samples, b->rate_hz, (unsigned)b->tick_us, b->events, b->payload_bytes,
-            (unsigned)b->crc32);
+    fprintf(f, "%stable: %d rods, %d samples at %g Hz (tick %u us), %d events (%d of them plan knots), %zu bytes, "
+            "CRC-32 0x%08x\n", prefix, b->rods, b->samples, b->rate_hz, (unsigned)b->tick_us, b->events, b->knots,
+            b->payload_bytes, (unsigned)b->crc32);
     fprintf(f, "%splayer vs plan at %d times: extension %.3g um (rod %d, t = %.6g s; bound %.3g um)\n", prefix,
             b->points, b->extension_max_um, b->extension_rod, b->extension_t_s, b->extension_bound_um);
     fprintf(f, "%s  velocity %.3g mm/s (rod %d, t = %.6g s; bound %.3g mm/s), force %.3g N (rod %d, t = %.6g s; "
@@ -273,6 +273,7 @@ void tldr_export_budget_write_json(const tldr_export_budget *b, FILE *f, int ind
     key_num(f, in, "tick_us", b->tick_us, 1);
     key_num(f, in, "samples", b->samples, 1);
     key_num(f, in, "events", b->events, 1);
+    key_num(f, in, "knots", b->knots, 1);
     key_num(f, in, "payload_bytes", (double)b->payload_bytes, 1);
     fprintf(f, "%*s\"crc32\": \"0x%08x\",\n", in, "", (unsigned)b->crc32);
     key_num(f, in, "points", b->points, 1);

@@ -433,3 +433,15 @@ const tldr_player_table *tldr_export_table_player(const tldr_export_table *t) { 
 const tldr_export_budget *tldr_export_table_budget(const tldr_export_table *t) { return &t->budget; }
 
 const char *tldr_export_table_identifier(const tldr_export_table *t) { return t->ident; }
+
+void tldr_export_output_to_sample(const tldr_player_output *out, int rods, tldr_export_sample *s)
+{
+    s->phase = (int)out->phase;
+    s->theta_rad = out->theta_urad / 1e6;
+    for (int r = 0; r < rods && r < TLDR_EXPORT_MAX_RODS; r++) {
+        s->l_m[r] = out->l_um[r] / 1e6;
+        s->ldot_mps[r] = out->v_umps[r] / 1e6;
+        s->force_N[r] = out->f_mN[r] / 1e3;
+        s->contact[r] = (unsigned char)((out->contact >> r) & 1u);
+    }
+}

@@ -146,6 +146,10 @@ const char *tldr_export_table_identifier(const tldr_export_table *t);
  * t0 + t_us * 1e-6 (side +1) elsewhere. Use it to compare player and plan. */
 void tldr_export_table_plan_time(const tldr_export_table *t, uint32_t t_us, double *t_s, int *side);
 
+/* A player output in SI units, as a plan sample (for tools that compare what is played with the plan, such as the
+ * verification): extension, velocity, force, contact, roll angle and phase of rods 0 .. rods - 1. */
+void tldr_export_output_to_sample(const tldr_player_output *out, int rods, tldr_export_sample *s);
+
 /* ---- writers: a table into an open stream (TLDR_ERR_IO when the stream fails) ---- */
 
 tldr_status tldr_export_write_header(const tldr_export_table *t, FILE *f, tldr_error *err);

@@ -30,10 +30,11 @@ static void write_row(FILE *f, const tldr_export_table *t, const knot_row *k)
     for (uint32_t r = 0; r < R; r++) fprintf(f, ",%ld", (long)k->l[r]);
     for (uint32_t r = 0; r < R; r++) fprintf(f, ",%d", (int)k->v[r]);
     for (uint32_t r = 0; r < R; r++) fprintf(f, ",%d", (int)k->f[r]);
-    num(f, k->theta * 1e-6);
-    for (uint32_t r = 0; r < R; r++) num(f, k->l[r] * 1e-6);
-    for (uint32_t r = 0; r < R; r++) num(f, k->v[r] * (p->v_lsb_nmps * 1e-9));
-    for (uint32_t r = 0; r < R; r++) num(f, k->f[r] * (p->f_lsb_uN * 1e-6));
+    /* count x scale is an exact integer in sub-units: one division rounds it to the nearest double */
+    num(f, k->theta / 1e6);
+    for (uint32_t r = 0; r < R; r++) num(f, k->l[r] / 1e6);
+    for (uint32_t r = 0; r < R; r++) num(f, (double)k->v[r] * p->v_lsb_nmps / 1e9);
+    for (uint32_t r = 0; r < R; r++) num(f, (double)k->f[r] * p->f_lsb_uN / 1e6);
     fputc('\n', f);
 }
 

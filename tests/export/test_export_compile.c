@@ -182,7 +182,8 @@ static void test_cortex_m4(const char *arm_cc, const char *inc, const tldr_expor
              "#include \"schedule_%s.h\"\n"
              "static tldr_player player;\n"
              "int fw_start(void) { return (int)tldr_player_init(&player, &%s_table); }\n"
-             "int fw_tick(uint32_t t_us, tldr_player_output *out) { return (int)tldr_player_step(&player, t_us, out); }\n",
+             "int fw_tick(uint32_t t_us, tldr_player_output *out)\n"
+             "{ return (int)tldr_player_step(&player, t_us, out); }\n",
              tldr_export_table_identifier(t), tldr_export_table_identifier(t));
     const char *player_only =
         "/* The player alone, for its code size. */\n"
@@ -252,8 +253,9 @@ int main(int argc, char **argv)
         for (int i = 0; i < 2; i++) {
             char tu[256];
             snprintf(tu, sizeof tu, "#include \"schedule_%s.h\"\n", names[i]);
-            snprintf(cmd, sizeof cmd, "cd %s && %s -std=c99 -Wall -Wextra -Werror -pedantic -I%s -c only_%s.c -o only_%s.o",
-                     dir, cc, inc, names[i], names[i]);
+            snprintf(cmd, sizeof cmd,
+                     "cd %s && %s -std=c99 -Wall -Wextra -Werror -pedantic -I%s -c only_%s.c -o only_%s.o", dir, cc,
+                     inc, names[i], names[i]);
             char file[128];
             snprintf(file, sizeof file, "only_%s.c", names[i]);
             tap_ok(write_text(file, tu) && run(cmd),

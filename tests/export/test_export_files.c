@@ -122,9 +122,9 @@ static void test_csv(const tldr_export_table *t)
                        fv = strtol(field[c_f[r]], NULL, 10);
             same &= lv == l[r] && vv == v[r] && fv == f[r];
             if (strtol(field[c_c[r]], NULL, 10)) mask |= 1u << r;
-            si &= strtod(field[c_lm[r]], NULL) == l[r] * 1e-6 &&
-                  strtod(field[c_vm[r]], NULL) == v[r] * (p->v_lsb_nmps * 1e-9) &&
-                  strtod(field[c_fn[r]], NULL) == f[r] * (p->f_lsb_uN * 1e-6);
+            si &= strtod(field[c_lm[r]], NULL) == l[r] / 1e6 &&
+                  strtod(field[c_vm[r]], NULL) == (double)v[r] * p->v_lsb_nmps / 1e9 &&
+                  strtod(field[c_fn[r]], NULL) == (double)f[r] * p->f_lsb_uN / 1e6;
         }
         same &= mask == contact && (uint32_t)strtol(field[c_phase], NULL, 10) == phase &&
                 strtol(field[c_theta], NULL, 10) == theta && (uint32_t)tus == t_us;

@@ -43,10 +43,12 @@ static int replay_random(const tldr_export_table *t, const tldr_export_source *s
         tldr_export_table_plan_time(t, u, &t_s, &side);
         if (src->eval(src->ctx, t_s, side, &s, NULL) != TLDR_OK) return 0;
         if ((u >= pt->duration_us) != (out.end == 1u)) return 0;
+        tldr_export_sample played;
+        tldr_export_output_to_sample(&out, src->rods, &played);
         for (int r = 0; r < src->rods; r++) {
-            worst->l_um = fmax(worst->l_um, fabs(out.l_um[r] - 1e6 * s.l_m[r]));
-            worst->v_mmps = fmax(worst->v_mmps, fabs(1e-3 * out.v_umps[r] - 1e3 * s.ldot_mps[r]));
-            worst->f_N = fmax(worst->f_N, fabs(1e-3 * out.f_mN[r] - s.force_N[r]));
+            worst->l_um = fmax(worst->l_um, 1e6 * fabs(played.l_m[r] - s.l_m[r]));
+            worst->v_mmps = fmax(worst->v_mmps, 1e3 * fabs(played.ldot_mps[r] - s.ldot_mps[r]));
+            worst->f_N = fmax(worst->f_N, fabs(played.force_N[r] - s.force_N[r]));
         }
     }
     return 1;
@@ -178,11 +180,12 @@ static void test_crc(void)
         tldr_player_status s = c99_player_init(&pl, &c);
         caught += s != TLDR_PLAYER_OK;
         exact += s == TLDR_PLAYER_ERR_CRC || (arr[i].shape_checked && s == TLDR_PLAYER_ERR_SHAPE);
-        if (s == TLDR_PLAYER_OK) tap_diag("flipping bit 0x%02x of byte %zu in %s went unnoticed", bit, byte, arr[i].name);
+        if (s == TLDR_PLAYER_OK)
+            tap_diag("flipping bit 0x%02x of byte %zu in %s went unnoticed", bit, byte, arr[i].name);
         bytes[byte] ^= bit;
     }
-    tap_ok(caught == narr && exact == narr, "CRC: one flipped bit in each of the %d arrays is refused by init (%d of %d)",
-           narr, caught, narr);
+    tap_ok(caught == narr && exact == narr,
+           "CRC: one flipped bit in each of the %d arrays is refused by init (%d of %d)", narr, caught, narr);
     /* header words; the counts lose their lowest set bit (a larger count would read beyond the arrays) */
     uint32_t *words[] = {&c.rods, &c.samples, &c.events, &c.tick_us, &c.duration_us, &c.v_lsb_nmps, &c.f_lsb_uN};
     caught = 0;
@@ -341,7 +344,8 @@ static void test_bad_settings(void)
     bad.name = "2nd-climb.v1";
     st = tldr_export_build(&t, &bad, &set, &err);
     tap_ok(st == TLDR_OK && strcmp(tldr_export_table_identifier(t), "s_2nd_climb_v1") == 0,
-           "the name '2nd-climb.v1' becomes the C identifier '%s'", st == TLDR_OK ? tldr_export_table_identifier(t) : "");
+           "the name '2nd-climb.v1' becomes the C identifier '%s'",
+           st == TLDR_OK ? tldr_export_table_identifier(t) : "");
     tldr_export_table_free(t);
 }
 

@@ -57,7 +57,8 @@ static void test_init(void)
     tap_ok(tldr_player_init(&p, &t) == TLDR_PLAYER_OK, "init accepts a well-formed table");
     tap_ok(tldr_player_init(0, &t) == TLDR_PLAYER_ERR_ARGUMENT && tldr_player_init(&p, 0) == TLDR_PLAYER_ERR_ARGUMENT,
            "init refuses null pointers");
-    tap_ok(tldr_player_step(&p, 0, &out) == TLDR_PLAYER_ERR_ARGUMENT, "a failed init leaves a player that refuses to step");
+    tap_ok(tldr_player_step(&p, 0, &out) == TLDR_PLAYER_ERR_ARGUMENT,
+           "a failed init leaves a player that refuses to step");
 
     t.format_version = 2;
     tap_ok(tldr_player_init(&p, &t) == TLDR_PLAYER_ERR_VERSION, "init refuses another format version");
@@ -173,7 +174,8 @@ static void test_event(void)
     {
         uint32_t tick_bad[1] = {1};
         t.event_tick = tick_bad;
-        tap_ok(tldr_player_init(&p, &t) == TLDR_PLAYER_ERR_SHAPE, "init refuses an event whose tick is not ceil(t / tick)");
+        tap_ok(tldr_player_init(&p, &t) == TLDR_PLAYER_ERR_SHAPE,
+               "init refuses an event whose tick is not ceil(t / tick)");
     }
 }
 
@@ -219,7 +221,8 @@ static void test_extremes(void)
             const double v = v0 + s * (v1 - v0), f = (c_f[r] + s * (c_f[2 + r] - c_f[r])) * 4000.0;
             /* resolution: 1/65536 of the interval in time and in the Hermite basis */
             const double fd = 4000.0 * fabs((double)c_f[2 + r] - c_f[r]);
-            worst = fmax(worst, fabs(out.l_um[r] - l) / (2.5 * (fabs(l1 - l0) + h * (fabs(v0) + fabs(v1))) / 65536.0 + 2.0));
+            const double lres = 2.5 * (fabs(l1 - l0) + h * (fabs(v0) + fabs(v1))) / 65536.0;
+            worst = fmax(worst, fabs(out.l_um[r] - l) / (lres + 2.0));
             worst = fmax(worst, fabs(out.v_umps[r] - v) / (fabs(v1 - v0) / 65536.0 + 2.0));
             worst = fmax(worst, fabs(out.f_mN[r] - f) / (fd / 65536.0 + 2.0));
         }
