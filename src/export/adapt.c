@@ -31,6 +31,7 @@ static int has(const double *list, int n, double t0_s, uint32_t u)
 tldr_status tldr_export_build_adaptive(tldr_export_table **table, const tldr_export_source *src,
                                        const tldr_export_settings *settings, tldr_error *err)
 {
+    if (!table) return tldr_error_set(err, TLDR_ERR_INVALID, "export: NULL table pointer");
     double *knots = NULL;
     int n = 0;
     tldr_export_table *t = NULL;
