@@ -264,8 +264,9 @@ static inline void tldr_player_knot_event(const tldr_player_table *t, uint32_t e
 }
 
 /* Setpoints at t_us (microseconds since the start of the schedule). Returns TLDR_PLAYER_ERR_ARGUMENT when p was
- * not initialised (out untouched), else TLDR_PLAYER_OK. Cost: one 32-bit division (64-bit for ticks over 65.5 ms
- * or inside an event's interval), a binary search over the events, and multiply-shifts per rod. */
+ * not initialised (out untouched), else TLDR_PLAYER_OK. Cost: a binary search over the events, one division (32-bit
+ * for intervals under 65.5 ms, else 64-bit; a second, 64-bit, in an interval shortened by an event or the end), and
+ * multiply-shifts per rod. */
 static inline tldr_player_status tldr_player_step(const tldr_player *p, uint32_t t_us, tldr_player_output *out)
 {
     const tldr_player_table *t;
@@ -309,8 +310,9 @@ static inline tldr_player_status tldr_player_step(const tldr_player *p, uint32_t
 
     h = b.t_us - a.t_us; /* >= 1: a.t_us <= t_us < b.t_us */
     tau = t_us - a.t_us;
-    /* s = tau / h in Q16, rounded (values then resolve 1/65536 of their change over the interval) */
-    if (tau < 65536u && h < 0x80000000u) S = (int64_t)((((uint32_t)tau << 16) + h / 2u) / h);
+    /* s = tau / h in Q16, rounded (values then resolve 1/65536 of their change over the interval); in 32 bits
+     * when h < 65536 us, since then (tau << 16) + h / 2 < h << 16 <= 2^32 */
+    if (h < 65536u) S = (int64_t)((((uint32_t)tau << 16) + h / 2u) / h);
     else S = (int64_t)((((uint64_t)tau << 16) + h / 2u) / h);
     /* Hermite basis in Q16: h01 = 3s^2 - 2s^3, h10 = s^3 - 2s^2 + s, h11 = s^3 - s^2 */
     s2 = S * S;                                   /* Q32 */

@@ -192,8 +192,7 @@ static void test_extremes(void)
     tldr_player p;
     tldr_player_output out;
     tldr_player_table t;
-    uint32_t u;
-    int r;
+    int i, r;
     double worst = 0.0;
     memset(&t, 0, sizeof t);
     t.format_version = TLDR_PLAYER_FORMAT_VERSION;
@@ -211,7 +210,10 @@ static void test_extremes(void)
     t.phase = c_phase;
     t.crc32 = tldr_player_payload_crc32(&t);
     tap_ok(tldr_player_init(&p, &t) == TLDR_PLAYER_OK, "init accepts the format's extremes");
-    for (u = 0; u < 1000000; u += 7919) {
+    /* a grid, and the times around 65536 us where the quotient tau / h needs more than 32 bits */
+    static const uint32_t extra[6] = {65534u, 65535u, 65536u, 65537u, 999998u, 999999u};
+    for (i = 0; i < 127 + 6; i++) {
+        const uint32_t u = i < 127 ? i * 7919u : extra[i - 127];
         const double s = u / 1e6, h = 1.0;
         tldr_player_step(&p, u, &out);
         for (r = 0; r < 2; r++) {
