@@ -4,21 +4,33 @@
 #include <stdio.h>
 
 #include "core/atomic_file.h"
+#include "report/export_plan.h"
 #include "report/report.h"
 
 tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_result *res, const char *dir,
+                                   const tldr_export_settings *exporting, tldr_export_budget *budget,
                                    tldr_error *err)
 {
     if (!res->solved) return tldr_error_set(err, TLDR_ERR_INVALID, "results: nothing to write (not solved)");
-    tldr_report r = {t, res, NULL};
+    tldr_report r = {t, res, NULL, NULL, 0};
+    tldr_export_plan *plan = NULL;
+    tldr_export_table *table = NULL;
     tldr_status st = tldr_schedule_create(&r.schedule, res->final.ocp, &res->final.solution, err);
+    if (st == TLDR_OK && exporting && t->has_rods) {
+        st = tldr_export_plan_create(&plan, t, r.schedule, err);
+        if (st == TLDR_OK) st = tldr_export_build(&table, tldr_export_plan_source(plan), exporting, err);
+        if (st == TLDR_OK && budget) *budget = *tldr_export_table_budget(table);
+        r.exported = table;
+        r.export_formats = exporting->formats;
+        if (st != TLDR_OK) tldr_error_prefix(err, "export: ");
+    }
     if (st == TLDR_OK) st = tldr_mkdir_p(dir, err);
     int n;
     const tldr_writer *w = tldr_report_writers(&n);
     for (int k = 0; k < n && st == TLDR_OK; k++) {
         if (w[k].applies && !w[k].applies(&r)) continue;
-        char path[4096];
-        if (snprintf(path, sizeof path, "%s/%s", dir, w[k].file) >= (int)sizeof path) {
+        char path[4096], file[256];
+        if (snprintf(path, sizeof path, "%s/%s", dir, tldr_writer_file(&w[k], &r, file, sizeof file)) >= (int)sizeof path) {
             st = tldr_error_set(err, TLDR_ERR_IO, "%s: output path too long", dir);
             break;
         }
@@ -31,6 +43,8 @@ tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_resul
             tldr_error_prefix(err, "%s: ", path);
         }
     }
+    tldr_export_table_free(table);
+    tldr_export_plan_free(plan);
     tldr_schedule_free(r.schedule);
     return st;
 }

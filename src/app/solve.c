@@ -34,7 +34,8 @@ static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_res
             rr->final.worst > 0 ? rr->final.what : "",
             tol > 0 && rr->final.worst > tol && t->solve.refine_passes == 0
                 ? " (transcription.refine_passes > 0 refines the mesh until it is below refine_tol)" : "");
-    fprintf(out, "wrote %s/ (schedule.csv, summary.json, SVG plots)\n", dir);
+    fprintf(out, "wrote %s/ (schedule.csv, summary.json, SVG plots%s)\n", dir,
+            t->has_rods ? ", firmware setpoints" : "");
 }
 
 tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, tldr_error *err)
@@ -55,11 +56,16 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     tldr_pipeline_result res;
     st = tldr_pipeline_run(t, &ps, &res, err);
     if (log && res.findings.warnings[0]) fprintf(log, "tldropt: warning: %s: %s\n", t->info.name, res.findings.warnings);
-    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, err);
+    tldr_export_settings exporting;
+    tldr_export_settings_default(&exporting);
+    tldr_export_budget budget;
+    memset(&budget, 0, sizeof budget);
+    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &exporting, &budget, err);
     if (st == TLDR_OK) {
         if (log && res.record.last.outcome == TLDR_SOLVED_ACCEPTABLE)
             fprintf(log, "tldropt: warning: %s: converged only to the acceptable tolerance\n", t->info.name);
         print_outcome(opt ? opt->out : NULL, t, &res, dir);
+        if (opt && opt->out && t->has_rods) tldr_export_budget_print(&budget, opt->out, "export: ");
     } else if (err && (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
         const size_t n = strlen(err->msg);
         snprintf(err->msg + n, sizeof err->msg - n, " (%s: nothing written)", t->info.name);

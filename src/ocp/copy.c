@@ -61,3 +61,5 @@ int tldr_solution_intervals(const tldr_solution *sol)
     for (int p = 0; p < sol->nphases; p++) n += sol->phases[p].intervals;
     return n;
 }
+
+tldr_transcription tldr_ocp_transcription(const tldr_ocp *o) { return o->settings.transcription; }

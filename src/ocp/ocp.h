@@ -107,6 +107,7 @@ tldr_status tldr_ocp_build(tldr_ocp *ocp, tldr_error *err);
 tldr_status tldr_ocp_nlp(tldr_ocp *ocp, tldr_nlp *nlp, tldr_error *err);
 
 int tldr_ocp_num_phases(const tldr_ocp *ocp);
+tldr_transcription tldr_ocp_transcription(const tldr_ocp *ocp);
 tldr_phase *tldr_ocp_phase(tldr_ocp *ocp, int p);
 
 /* Initial guess for the NLP vector (n values): the phases' straight-line guesses. */

@@ -7,6 +7,7 @@
 
 #include <stdio.h>
 
+#include "export/export.h"
 #include "pipeline/pipeline.h"
 #include "schedule/schedule.h"
 
@@ -15,13 +16,19 @@ typedef struct tldr_report {
     const tldr_task *task;
     const tldr_pipeline_result *result; /* solved */
     tldr_schedule *schedule;             /* of result->final */
+    const tldr_export_table *exported;  /* the firmware setpoint table, or NULL (not exported) */
+    unsigned export_formats;            /* TLDR_EXPORT_FORMAT_* bits to write */
 } tldr_report;
 
 typedef struct tldr_writer {
-    const char *file;                                     /* e.g. "schedule.csv" */
+    const char *file;                                     /* e.g. "schedule.csv"; NULL: file_name gives it */
     int (*applies)(const tldr_report *r);                  /* NULL: always */
     tldr_status (*write)(const tldr_report *r, FILE *f, tldr_error *err);
+    void (*file_name)(const tldr_report *r, char *buf, size_t n); /* for names that depend on the schedule */
 } tldr_writer;
+
+/* The file name of writer w for r (into buf, returned). */
+const char *tldr_writer_file(const tldr_writer *w, const tldr_report *r, char *buf, size_t n);
 
 /* The table of writers, in the order files are written. */
 const tldr_writer *tldr_report_writers(int *count);
@@ -38,5 +45,13 @@ tldr_status tldr_write_roll_svg(const tldr_report *r, FILE *f, tldr_error *err);
 tldr_status tldr_write_rods_svg(const tldr_report *r, FILE *f, tldr_error *err);
 tldr_status tldr_write_support_svg(const tldr_report *r, FILE *f, tldr_error *err);
 tldr_status tldr_write_motion_svg(const tldr_report *r, FILE *f, tldr_error *err);
+/* the firmware export (export_files.c): schedule_<name>.h, setpoints.csv, setpoints.json */
+int tldr_report_exports_header(const tldr_report *r);
+int tldr_report_exports_csv(const tldr_report *r);
+int tldr_report_exports_json(const tldr_report *r);
+void tldr_report_header_file_name(const tldr_report *r, char *buf, size_t n);
+tldr_status tldr_write_setpoints_header(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_setpoints_csv(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_setpoints_json(const tldr_report *r, FILE *f, tldr_error *err);
 
 #endif

@@ -207,6 +207,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
         const tldr_model *jump = tldr_task_keep(t, &made, err);
         if (!jump) return err ? err->code : TLDR_ERR_INVALID;
         if ((st = tldr_ocp_link_map(t->spec, phase, jump, err)) != TLDR_OK) return st;
+        t->phase[phase].entry = "edge impact";
     } else {
         ph->x0_lo[0] = ph->x0_hi[0] = theta_e;
         rods_start_retracted_at_rest(ph, K);

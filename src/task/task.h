@@ -50,6 +50,7 @@ typedef struct tldr_task_phase {
     char label[40];           /* what the phase is: "roll", "pivot on the edge", "rod 3 pushes", "coast" */
     int support;              /* tldr_support_mode of a consistent-model phase; -1 for other models */
     const tldr_model *model;  /* the top of the phase's model stack: the model its OCP phase uses */
+    const char *entry;        /* how it starts from the phase before: NULL (continuous) or an event ("edge impact") */
 } tldr_task_phase;
 
 /* A number a post-solve hook found, reported in summary.json as "group": {"key": value, ...}. */
