@@ -1,6 +1,7 @@
 /* Ipopt 3.11 C-interface glue. Knows only tldr_nlp; see solver.h. */
 #include "solver/solver.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -271,10 +272,23 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
         free(gs);
     }
 
-    char deriv_path[64] = "";
-    if (s->derivative_test)
-        snprintf(deriv_path, sizeof deriv_path, "/tmp/tldropt-derivtest.%ld.%p.txt", (long)getpid(), (void *)res);
+    /* Ipopt writes the derivative checker's report to a file it opens by name: create that file first with
+     * mkstemp (O_EXCL, a name nobody can predict or plant a symlink at), so Ipopt only ever truncates our own. */
+    char deriv_path[4096] = "";
+    if (s->derivative_test) {
+        const char *tmpdir = getenv("TMPDIR");
+        snprintf(deriv_path, sizeof deriv_path, "%s/tldropt-derivtest-XXXXXX", tmpdir && tmpdir[0] ? tmpdir : "/tmp");
+        int fd = mkstemp(deriv_path);
+        if (fd < 0) {
+            FreeIpoptProblem(p);
+            free(buf);
+            return tldr_error_set(err, TLDR_ERR_IO, "derivative test: cannot create a file for Ipopt's report (%s): %s",
+                                  deriv_path, strerror(errno));
+        }
+        close(fd);
+    }
     if (!set_options(p, s, has_scaling, s->derivative_test ? deriv_path : NULL)) {
+        if (s->derivative_test) remove(deriv_path);
         FreeIpoptProblem(p);
         free(buf);
         return tldr_error_set(err, TLDR_ERR_INVALID, "solver: an Ipopt option was refused");
