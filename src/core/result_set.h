@@ -22,7 +22,8 @@
  *    directory) makes the open fail; nothing outside the set is ever written through it.
  *  - Paths are checked before anything is created: empty, longer than PATH_MAX - 64, a component longer than
  *    NAME_MAX (DIR's own name: NAME_MAX - 16, to leave room for the temporary suffix), '.' or '..' as DIR, an
- *    existing prefix that is not a directory, DIR a symlink or a file: all refused with TLDR_ERR_INPUT.
+ *    existing prefix that is not a directory, DIR a symlink or a file: all refused with TLDR_ERR_INPUT; a
+ *    deepest existing directory without write permission with TLDR_ERR_IO.
  *  - Only a set replaces a set: an existing DIR is replaced only if it is empty or holds the marker file
  *    TLDR_RESULT_SET_MARKER, which every committed set carries; any other directory (a home directory given as
  *    -o by mistake) is refused before anything is created, unless settings.replace_unmarked says otherwise.
@@ -61,7 +62,7 @@ typedef struct tldr_result_set_settings {
 void tldr_result_set_settings_default(tldr_result_set_settings *s);
 
 /* Checks that DIR can receive a set (the path rules above), creating nothing. s may be NULL (defaults).
- * TLDR_ERR_INPUT with a message naming the path and the reason, or TLDR_OK. */
+ * TLDR_ERR_INPUT (a path rule) or TLDR_ERR_IO (no permission) with a message naming the path and the reason. */
 tldr_status tldr_result_set_check(const char *dir, const tldr_result_set_settings *s, tldr_error *err);
 
 /* The same check with default settings: what a command line calls on `-o DIR` before a long solve. */

@@ -6,12 +6,16 @@
 #include "io/problem.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "io/problem_names.h"
+#include "io/problem_ranges.h"
 #include "io/problem_values.h"
 #include "io/scalar.h"
 #include "io/yaml_tree.h"
@@ -99,22 +103,22 @@ static tldr_status load_rods(const pv_ctx *c, const yt_node *key, const yt_node 
         const yt_node *v = map->items[2 * i + 1], *kn = map->items[2 * i];
         switch (k) {
         case 0: TRY(pv_int(c, kn, v, path, 1, 32, &p->robot.rods.count)); break;
-        case 1: TRY(pv_number(c, kn, v, path, "rad", &p->robot.rods.phase_rad)); break;
-        case 2: TRY(pv_nonnegative(c, kn, v, path, "kg", &p->robot.rods.moving_mass_kg)); break;
+        case 1: TRY(pv_ranged(c, kn, v, path, &range_rod_phase, &p->robot.rods.phase_rad)); break;
+        case 2: TRY(pv_ranged(c, kn, v, path, &range_rod_mass, &p->robot.rods.moving_mass_kg)); break;
         case 3:
-            TRY(pv_nonnegative(c, kn, v, path, "m", &p->robot.rods.mass_radius_m));
+            TRY(pv_ranged(c, kn, v, path, &range_rod_mass_radius, &p->robot.rods.mass_radius_m));
             p->robot.rods.mass_radius_given = 1;
             break;
         case 4:
-            TRY(pv_positive(c, kn, v, path, "m", &p->robot.rods.stroke_m));
+            TRY(pv_ranged(c, kn, v, path, &range_stroke, &p->robot.rods.stroke_m));
             p->robot.rods.stroke_loc = loc_of(v);
             break;
-        case 5: TRY(pv_positive(c, kn, v, path, "m/s", &p->robot.rods.max_speed_mps)); break;
+        case 5: TRY(pv_ranged(c, kn, v, path, &range_rod_speed, &p->robot.rods.max_speed_mps)); break;
         case 6:
-            TRY(pv_positive(c, kn, v, path, "N", &p->robot.rods.max_force_N));
+            TRY(pv_ranged(c, kn, v, path, &range_force, &p->robot.rods.max_force_N));
             p->robot.rods.max_force_loc = loc_of(v);
             break;
-        default: TRY(pv_positive(c, kn, v, path, "m/s^2", &p->robot.rods.max_accel_mps2)); break;
+        default: TRY(pv_ranged(c, kn, v, path, &range_rod_accel, &p->robot.rods.max_accel_mps2)); break;
         }
     }
     if (!seen[4]) return missing(c, key, "robot.rods.stroke", "rod stroke l_max in m");
@@ -133,10 +137,10 @@ static tldr_status load_robot(const pv_ctx *c, const yt_node *key, const yt_node
         TRY(pv_key(c, map, i, "robot", keys, COUNT(keys), seen, &k, path));
         const yt_node *v = map->items[2 * i + 1], *kn = map->items[2 * i];
         switch (k) {
-        case 0: TRY(pv_positive(c, kn, v, path, "m", &p->robot.radius_m)); break;
-        case 1: TRY(pv_positive(c, kn, v, path, "kg", &p->robot.mass_kg)); break;
+        case 0: TRY(pv_ranged(c, kn, v, path, &range_radius, &p->robot.radius_m)); break;
+        case 1: TRY(pv_ranged(c, kn, v, path, &range_mass, &p->robot.mass_kg)); break;
         case 2:
-            TRY(pv_positive(c, kn, v, path, "kg m^2", &p->robot.inertia_kgm2));
+            TRY(pv_ranged(c, kn, v, path, &range_inertia, &p->robot.inertia_kgm2));
             p->robot.inertia_given = 1;
             break;
         default: TRY(load_rods(c, kn, v, p)); break;
@@ -157,7 +161,7 @@ static tldr_status load_friction(const pv_ctx *c, const yt_node *key, const yt_n
         size_t k;
         TRY(pv_key(c, map, i, "world.friction", keys, COUNT(keys), seen, &k, path));
         double *dst = k == 0 ? &p->world.friction.sphere : k == 1 ? &p->world.friction.tip : &p->world.friction.edge;
-        TRY(pv_nonnegative(c, map->items[2 * i], map->items[2 * i + 1], path, NULL, dst));
+        TRY(pv_ranged(c, map->items[2 * i], map->items[2 * i + 1], path, &range_friction, dst));
         if (k == 0) p->world.friction.sphere_loc = loc_of(map->items[2 * i + 1]);
         if (k == 1) p->world.friction.tip_loc = loc_of(map->items[2 * i + 1]);
     }
@@ -173,7 +177,7 @@ static tldr_status load_world(const pv_ctx *c, const yt_node *key, const yt_node
     for (size_t i = 0; i < map->n / 2; i++) {
         size_t k;
         TRY(pv_key(c, map, i, "world", keys, COUNT(keys), seen, &k, path));
-        if (k == 0) TRY(pv_positive(c, map->items[2 * i], map->items[2 * i + 1], path, "m/s^2", &p->world.gravity_mps2));
+        if (k == 0) TRY(pv_ranged(c, map->items[2 * i], map->items[2 * i + 1], path, &range_gravity, &p->world.gravity_mps2));
         else TRY(load_friction(c, map->items[2 * i], map->items[2 * i + 1], p));
     }
     return TLDR_OK;
@@ -198,18 +202,18 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
             p->task.type = (tldr_task_type)type;
             break;
         case 1:
-            TRY(pv_positive(c, kn, v, path, "m", &p->task.distance_m));
+            TRY(pv_ranged(c, kn, v, path, &range_distance, &p->task.distance_m));
             p->task.distance_loc = loc_of(v);
             break;
         case 2:
-            TRY(pv_positive(c, kn, v, path, "rad", &p->task.target_roll_rad));
+            TRY(pv_ranged(c, kn, v, path, &range_target_roll, &p->task.target_roll_rad));
             p->task.target_roll_given = 1;
             break;
         case 3: TRY(pv_bool(c, kn, v, path, &p->task.end_at_rest)); break;
         case 4: TRY(pv_bool(c, kn, v, path, &p->task.leverage_only)); break;
-        case 5: TRY(pv_positive(c, kn, v, path, "m", &p->task.step_height_m)); break;
-        case 6: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.step_distance_m)); break;
-        case 7: TRY(pv_nonnegative(c, kn, v, path, "m", &p->task.margin_m)); break;
+        case 5: TRY(pv_ranged(c, kn, v, path, &range_step_height, &p->task.step_height_m)); break;
+        case 6: TRY(pv_ranged(c, kn, v, path, &range_step_distance, &p->task.step_distance_m)); break;
+        case 7: TRY(pv_ranged(c, kn, v, path, &range_margin, &p->task.margin_m)); break;
         default: TRY(pv_bool(c, kn, v, path, &p->task.arrive_at_rest)); break;
         }
     }
@@ -244,7 +248,7 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
         size_t k;
         TRY(pv_key(c, map, i, "limits", keys, COUNT(keys), seen, &k, path));
         const yt_node *v = map->items[2 * i + 1];
-        TRY(pv_positive(c, map->items[2 * i], v, path, "N", &p->limits.max_force_N));
+        TRY(pv_ranged(c, map->items[2 * i], v, path, &range_force, &p->limits.max_force_N));
         p->limits.max_force_loc = loc_of(v);
     }
     if (!seen[0]) return missing(c, key, "limits.max_force", "actuator force bound in N");
@@ -292,10 +296,10 @@ static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_nod
         const yt_node *v = map->items[2 * i + 1], *kn = map->items[2 * i];
         int hessian;
         switch (k) {
-        case 0: TRY(pv_positive(c, kn, v, path, NULL, &p->solver.tol)); break;
+        case 0: TRY(pv_ranged(c, kn, v, path, &range_tol, &p->solver.tol)); break;
         case 1: TRY(pv_int(c, kn, v, path, 0, INT_MAX, &p->solver.max_iter)); break;
         case 2: TRY(pv_int(c, kn, v, path, 0, 12, &p->solver.print_level)); break; /* Ipopt's range */
-        case 3: TRY(pv_positive(c, kn, v, path, "s", &p->solver.max_cpu_time_s)); break;
+        case 3: TRY(pv_ranged(c, kn, v, path, &range_cpu_time, &p->solver.max_cpu_time_s)); break;
         case 4:
             TRY(pv_enum(c, kn, v, path, &tldr_hessian_kind_names, NULL, &hessian));
             p->solver.hessian = (tldr_hessian_kind)hessian;
@@ -364,7 +368,7 @@ static tldr_status load_contact(const pv_ctx *c, const yt_node *key, const yt_no
         const yt_node *kn = map->items[2 * i], *v = map->items[2 * i + 1];
         int e;
         if (k <= 1) {
-            TRY(pv_positive(c, kn, v, path, NULL, k == 0 ? &p->contact.eps_start : &p->contact.eps_final));
+            TRY(pv_ranged(c, kn, v, path, &range_eps, k == 0 ? &p->contact.eps_start : &p->contact.eps_final));
         } else if (k == 2) {
             TRY(pv_enum(c, kn, v, path, &tldr_sequencing_kind_names, NULL, &e));
             p->contact.sequencing = (tldr_sequencing_kind)e;
@@ -449,14 +453,14 @@ static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, c
         p->objective = (tldr_objective_kind)e;
         return TLDR_OK;
     case K_HORIZON:
-        TRY(pv_positive(c, kn, v, path, "s", &p->horizon_s));
+        TRY(pv_ranged(c, kn, v, path, &range_horizon, &p->horizon_s));
         p->horizon_given = 1;
         return TLDR_OK;
     case K_TRANSCRIPTION: return load_transcription(c, kn, v, p);
     case K_SOLVER: return load_solver(c, kn, v, p);
-    case K_REGULARIZATION: return pv_nonnegative(c, kn, v, path, NULL, &p->regularization);
+    case K_REGULARIZATION: return pv_ranged(c, kn, v, path, &range_weight, &p->regularization);
     case K_CONTACT: return load_contact(c, kn, v, p);
-    case K_JERK_REGULARIZATION: return pv_nonnegative(c, kn, v, path, NULL, &p->jerk_regularization);
+    case K_JERK_REGULARIZATION: return pv_ranged(c, kn, v, path, &range_weight, &p->jerk_regularization);
     }
     return TLDR_OK;
 }
@@ -583,35 +587,86 @@ tldr_status tldr_problem_parse_string(const char *text, const char *display_name
     return parse_buffer(text, strlen(text), display_name ? display_name : "<string>", "<string>", p, err);
 }
 
-/* Reads the whole file; the parser then works from memory, so read errors (EISDIR, EIO) surface here with errno. */
+static const char *file_kind(mode_t mode)
+{
+    if (S_ISFIFO(mode)) return "fifo";
+    if (S_ISCHR(mode)) return "character device";
+    if (S_ISBLK(mode)) return "block device";
+    if (S_ISSOCK(mode)) return "socket";
+    return "not a file";
+}
+
+/* Opens path for reading; only regular files pass. O_NONBLOCK makes the open of a FIFO return at once instead of
+ * waiting for a writer (the fstat then refuses it); a directory keeps its I/O error, as a read would give it. */
+static tldr_status open_regular(const char *path, int *fd_out, off_t *size, tldr_error *err)
+{
+    struct stat st;
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        int saved = errno;
+        /* a socket cannot be opened at all (ENXIO): name its kind rather than the errno */
+        if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+            return tldr_error_set(err, TLDR_ERR_INPUT, "%s: not a regular file (%s)", path, file_kind(st.st_mode));
+        return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot open problem file: %s", path, strerror(saved));
+    }
+    if (fstat(fd, &st) != 0) {
+        int saved = errno;
+        close(fd);
+        return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot read problem file: %s", path, strerror(saved));
+    }
+    if (!S_ISREG(st.st_mode)) {
+        close(fd);
+        if (S_ISDIR(st.st_mode))
+            return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot read problem file: %s", path, strerror(EISDIR));
+        return tldr_error_set(err, TLDR_ERR_INPUT, "%s: not a regular file (%s)", path, file_kind(st.st_mode));
+    }
+    int flags = fcntl(fd, F_GETFL);
+    if (flags >= 0) fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+    *fd_out = fd;
+    *size = st.st_size;
+    return TLDR_OK;
+}
+
+static tldr_status too_large(const char *path, tldr_error *err)
+{
+    return tldr_error_set(err, TLDR_ERR_INPUT, "%s:1:1: problem file is larger than %u MiB", path, MAX_FILE_BYTES >> 20);
+}
+
+/* Reads the whole file; the parser then works from memory, so read errors (EIO) surface here with errno. The size
+ * from fstat only refuses a large file early: files such as /proc's report 0 and are read to their end. */
 static tldr_status read_file(const char *path, char **text, size_t *len, tldr_error *err)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot open problem file: %s", path, strerror(errno));
-    size_t cap = 4096, n = 0;
+    int fd = -1;
+    off_t size = 0;
+    tldr_status st = open_regular(path, &fd, &size, err);
+    if (st != TLDR_OK) return st;
+    if (size > (off_t)MAX_FILE_BYTES) {
+        close(fd);
+        return too_large(path, err);
+    }
+    size_t cap = size > 0 ? (size_t)size + 1 : 4096, n = 0;
     char *buf = malloc(cap);
-    tldr_status st = buf ? TLDR_OK : TLDR_ERR_NOMEM;
-    int done = 0;
-    while (st == TLDR_OK && !done) {
+    if (!buf) st = tldr_error_set(err, TLDR_ERR_NOMEM, "%s: out of memory reading the problem file", path);
+    while (st == TLDR_OK) {
         if (n == cap) {
-            char *bigger = cap < MAX_FILE_BYTES ? realloc(buf, 2 * cap) : NULL;
+            char *bigger = cap <= MAX_FILE_BYTES ? realloc(buf, 2 * cap) : NULL;
             if (!bigger) {
-                st = cap < MAX_FILE_BYTES ? TLDR_ERR_NOMEM : TLDR_ERR_INPUT;
+                st = cap <= MAX_FILE_BYTES ? tldr_error_set(err, TLDR_ERR_NOMEM, "%s: out of memory reading the "
+                                                                                "problem file", path)
+                                           : too_large(path, err);
                 break;
             }
             buf = bigger;
             cap *= 2;
         }
-        n += fread(buf + n, 1, cap - n, f);
-        if (ferror(f))
-            st = tldr_error_set(err, TLDR_ERR_IO, "%s: cannot read problem file: %s", path, strerror(errno));
-        else if (feof(f))
-            done = 1;
+        ssize_t got = read(fd, buf + n, cap - n);
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0) st = tldr_error_set(err, TLDR_ERR_IO, "%s: cannot read problem file: %s", path, strerror(errno));
+        else if (got == 0) break;
+        else n += (size_t)got;
+        if (n > MAX_FILE_BYTES) st = too_large(path, err);
     }
-    fclose(f);
-    if (st == TLDR_ERR_NOMEM) tldr_error_set(err, st, "%s: out of memory reading the problem file", path);
-    if (st == TLDR_ERR_INPUT)
-        tldr_error_set(err, st, "%s:1:1: problem file is larger than %u MiB", path, MAX_FILE_BYTES >> 20);
+    close(fd);
     if (st != TLDR_OK) {
         free(buf);
         return st;

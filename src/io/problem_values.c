@@ -132,11 +132,13 @@ tldr_status pv_key(const pv_ctx *c, const yt_node *map, size_t pair, const char 
 {
     const yt_node *key = map->items[2 * pair];
     const char *where = parent[0] ? parent : "the top level";
-    if (key->kind != YT_SCALAR || yt_is_null(key)) {
+    /* quoted keys are refused as well: "mass" and mass would be two spellings of one key, and a quoted key can
+     * hold characters (spaces, NUL, newlines) that no key has */
+    if (key->kind != YT_SCALAR || yt_is_null(key) || !key->plain) {
         char got[300];
         describe(key, got, sizeof got);
         return pv_fail(c, key->line, key->col, "keys in %s must be plain words (got %s as a key)", where,
-                       key->kind == YT_SCALAR ? "an empty key" : got);
+                       key->kind == YT_SCALAR && key->plain ? "an empty key" : got);
     }
     char shown[256];
     quote_text(key->text, key->len, shown, sizeof shown);
@@ -204,28 +206,23 @@ tldr_status pv_number(const pv_ctx *c, const yt_node *key, const yt_node *value,
     }
 }
 
-tldr_status pv_positive(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
-                        const char *unit, double *out)
+tldr_status pv_ranged(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
+                      const pv_range *r, double *out)
 {
-    tldr_status st = pv_number(c, key, value, path, unit, out);
+    double x;
+    tldr_status st = pv_number(c, key, value, path, r->unit, &x);
     if (st != TLDR_OK) return st;
-    if (*out > 0) return TLDR_OK;
+    if (x >= r->lo && x <= r->hi) {
+        *out = x;
+        return TLDR_OK;
+    }
     char got[300];
     describe(value, got, sizeof got);
-    return pv_fail(c, value->line, value->col, "%s must be > 0%s%s (got %s)", path, unit ? " " : "", unit ? unit : "",
-                   got);
-}
-
-tldr_status pv_nonnegative(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
-                           const char *unit, double *out)
-{
-    tldr_status st = pv_number(c, key, value, path, unit, out);
-    if (st != TLDR_OK) return st;
-    if (*out >= 0) return TLDR_OK;
-    char got[300];
-    describe(value, got, sizeof got);
-    return pv_fail(c, value->line, value->col, "%s must be >= 0%s%s (got %s)", path, unit ? " " : "", unit ? unit : "",
-                   got);
+    const char *sp = r->unit ? " " : "", *unit = r->unit ? r->unit : "";
+    if (r->lo > 0 && x <= 0) return pv_fail(c, value->line, value->col, "%s must be > 0%s%s (got %s)", path, sp, unit, got);
+    if (r->lo == 0 && x < 0) return pv_fail(c, value->line, value->col, "%s must be >= 0%s%s (got %s)", path, sp, unit, got);
+    return pv_fail(c, value->line, value->col, "%s must be in the range %.10g .. %.10g%s%s (got %s)", path, r->lo, r->hi,
+                   sp, unit, got);
 }
 
 tldr_status pv_int(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path, int lo, int hi,

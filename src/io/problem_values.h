@@ -39,13 +39,17 @@ tldr_status pv_key(const pv_ctx *c, const yt_node *map, size_t pair, const char 
 tldr_status pv_number(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path, const char *unit,
                       double *out);
 
-/* Finite number > 0. */
-tldr_status pv_positive(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
-                        const char *unit, double *out);
+/* The accepted range of a numeric key, both ends included; unit NULL for dimensionless keys. A lower end > 0
+ * means the key must be positive; 0 means it may be zero. See problem_ranges.h. */
+typedef struct pv_range {
+    double lo, hi;
+    const char *unit;
+} pv_range;
 
-/* Finite number >= 0. */
-tldr_status pv_nonnegative(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
-                           const char *unit, double *out);
+/* Finite number within r. A sign error keeps the short message ("must be > 0 kg (got -3)"); any other value
+ * outside gives the range ("must be in the range 0.001 .. 10 m (got 1e308)"). */
+tldr_status pv_ranged(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path,
+                      const pv_range *r, double *out);
 
 /* Decimal integer in lo..hi (hi == INT_MAX means no upper bound). */
 tldr_status pv_int(const pv_ctx *c, const yt_node *key, const yt_node *value, const char *path, int lo, int hi,

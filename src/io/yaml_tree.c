@@ -74,8 +74,11 @@ static tldr_status syntax_error(yt_builder *b, const yaml_parser_t *parser)
     if (parser->error == YAML_READER_ERROR) {
         size_t line0, col0;
         offset_to_mark(b->text, b->len, parser->problem_offset, &line0, &col0);
-        snprintf(detail, sizeof detail, "%s (byte 0x%02X at offset %zu)", problem, (unsigned)parser->problem_value & 0xFFu,
-                 parser->problem_offset);
+        /* the byte in the input, not problem_value: for a bad sequence libyaml puts the decoded code point or -1
+         * there, which printed as a byte would name one that is not in the file */
+        unsigned byte = parser->problem_offset < b->len ? (unsigned char)b->text[parser->problem_offset]
+                                                        : (unsigned)parser->problem_value & 0xFFu;
+        snprintf(detail, sizeof detail, "%s (byte 0x%02X at offset %zu)", problem, byte, parser->problem_offset);
         return fail_at(b, line0, col0, "invalid text: ", detail);
     }
     if (parser->context) {
@@ -151,8 +154,25 @@ static const yaml_char_t *event_tag(const yaml_event_t *ev)
     }
 }
 
+/* An anchor (&name) only serves aliases, which are refused; accepting one would suggest that reuse works. */
+static const yaml_char_t *event_anchor(const yaml_event_t *ev)
+{
+    switch (ev->type) {
+    case YAML_SCALAR_EVENT: return ev->data.scalar.anchor;
+    case YAML_SEQUENCE_START_EVENT: return ev->data.sequence_start.anchor;
+    case YAML_MAPPING_START_EVENT: return ev->data.mapping_start.anchor;
+    default: return NULL;
+    }
+}
+
 static tldr_status on_event(yt_builder *b, const yaml_event_t *ev, int *done)
 {
+    const yaml_char_t *anchor = event_anchor(ev);
+    if (anchor) {
+        char detail[160];
+        snprintf(detail, sizeof detail, " (&%.60s) are not supported in problem files; write the value out", anchor);
+        return fail_at(b, ev->start_mark.line, ev->start_mark.column, "YAML anchors", detail);
+    }
     const yaml_char_t *tag = event_tag(ev);
     if (tag) {
         /* libyaml hands over the resolved tag; show it as written (!!float), which is what the user will look for */

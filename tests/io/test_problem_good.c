@@ -1,6 +1,5 @@
 /* Good problem files: values, defaults, source locations, and the print -> load round trip.
  * Usage: test_problem_good DATA_DIR PROBLEMS_DIR */
-#include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -227,22 +226,23 @@ static void check_shipped(const char *problems)
     }
 }
 
-/* Values with long or extreme decimal forms: the printer must keep every bit. */
+/* Values with long decimal forms at the ends of the accepted ranges (src/io/problem_ranges.h): the printer must
+ * keep every bit. (DBL_MAX, subnormals and the like are refused by the range checks, tests/bad/.) */
 static void check_awkward_numbers(void)
 {
     tldr_problem p;
     tldr_problem_defaults(&p);
     snprintf(p.name, sizeof p.name, "awkward");
     p.robot.radius_m = 1.0 / 3.0;
-    p.robot.mass_kg = 2.0 / 3.0 * 1e-7;
+    p.robot.mass_kg = 2.0 / 3.0 * 1e-2;
     p.robot.inertia_kgm2 = 0.4 * p.robot.mass_kg * p.robot.radius_m * p.robot.radius_m; /* derived, not given */
-    p.world.gravity_mps2 = DBL_MAX;
-    p.task.distance_m = 123456789.123456789;
-    p.limits.max_force_N = 4.9406564584124654e-324; /* smallest subnormal */
+    p.world.gravity_mps2 = nextafter(100.0, 0.0); /* 99.99999999999999 */
+    p.task.distance_m = 1234.56789123456789;
+    p.limits.max_force_N = nextafter(1e-3, 1.0); /* 0.0010000000000000002 */
     p.horizon_s = 0.1 + 0.2;
     p.horizon_given = 1;
-    p.solver.tol = DBL_MIN;
-    p.solver.max_cpu_time_s = 1e22;
+    p.solver.tol = nextafter(1e-14, 1.0);
+    p.solver.max_cpu_time_s = nextafter(1e6, 0.0);
     p.transcription.intervals = 100000;
     p.solver.max_iter = 2147483647;
     p.solver.print_level = 12;

@@ -1,0 +1,8 @@
+robot:
+  radius: &r 0.4
+  mass: 25
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10

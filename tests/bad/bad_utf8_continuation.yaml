@@ -1,0 +1,3 @@
+robot:
+  radius: 0.4
+  €mass: 25

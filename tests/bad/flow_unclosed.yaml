@@ -1,0 +1,1 @@
+robot: {radius: 0.4, mass: 25

@@ -1,0 +1,8 @@
+robot:
+  radius: 0.4
+  mass: 1e999
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10

@@ -1,0 +1,10 @@
+robot:
+  radius: 0.4
+  mass: 12
+  rods:
+    count: 10
+    stroke: 0.1
+    max_force: 1e7
+task:
+  type: roll
+  target_roll: 0.5

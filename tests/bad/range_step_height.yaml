@@ -1,0 +1,9 @@
+robot:
+  radius: 0.4
+  mass: 12
+  rods: {stroke: 0.1, max_force: 50}
+world:
+  gravity: 1.62
+task:
+  type: climb
+  step_height: 5e-5
