@@ -49,7 +49,10 @@ static void split(rs_path *out)
 {
     char *slash = strrchr(out->dir, '/');
     const char *base = slash ? slash + 1 : out->dir;
-    snprintf(out->base, sizeof out->base, "%s", base);
+    size_t n = strlen(base);
+    if (n > NAME_MAX) n = NAME_MAX; /* cannot happen: components were checked against NAME_MAX first */
+    memcpy(out->base, base, n);
+    out->base[n] = '\0';
     if (!slash) {
         snprintf(out->parent, sizeof out->parent, ".");
         return;

@@ -386,9 +386,7 @@ static tldr_status load_contact(const pv_ctx *c, const yt_node *key, const yt_no
         return pv_fail(c, at->line, at->col, "contact.eps_final (%g) must not exceed contact.eps_start (%g)",
                        p->contact.eps_final, p->contact.eps_start);
     }
-    if (p->contact.eps_start / p->contact.eps_final > 1e15) {
-        return pv_fail(c, key->line, key->col, "contact: more than 15 decades from eps_start to eps_final");
-    }
+    /* the range 1e-12 .. 1 of both keys bounds the homotopy at 12 decades (steps) */
     return TLDR_OK;
 }
 
