@@ -1,6 +1,7 @@
 #include "core/atomic_file.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -12,9 +13,17 @@ tldr_status tldr_atomic_open(tldr_atomic_file *f, const char *path, tldr_error *
         return tldr_error_set(err, TLDR_ERR_IO, "%s: path too long", path);
     snprintf(f->path, sizeof f->path, "%s", path);
     snprintf(f->tmp_path, sizeof f->tmp_path, "%s.tmp.%ld", path, (long)getpid());
-    f->fp = fopen(f->tmp_path, "w");
-    if (!f->fp)
-        return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot create: %s", f->tmp_path, strerror(errno));
+    /* O_EXCL|O_NOFOLLOW: a name planted at the (predictable) temporary path, a symlink above all, makes the open
+     * fail instead of being followed */
+    int fd = open(f->tmp_path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0) return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot create: %s", f->tmp_path, strerror(errno));
+    f->fp = fdopen(fd, "w");
+    if (!f->fp) {
+        int saved = errno;
+        close(fd);
+        remove(f->tmp_path);
+        return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot open: %s", f->tmp_path, strerror(saved));
+    }
     return TLDR_OK;
 }
 
@@ -22,8 +31,10 @@ tldr_status tldr_atomic_commit(tldr_atomic_file *f, tldr_error *err)
 {
     if (!f->fp) return tldr_error_set(err, TLDR_ERR_INVALID, "%s: atomic file not open", f->path);
     int bad = ferror(f->fp);
-    int saved = errno;
-    if (fclose(f->fp) != 0 && !bad) { bad = 1; saved = errno; }
+    int saved = bad ? EIO : 0;
+    if (fflush(f->fp) != 0 && !saved) { bad = 1; saved = errno; }
+    if (fsync(fileno(f->fp)) != 0 && !saved) { bad = 1; saved = errno; }
+    if (fclose(f->fp) != 0 && !saved) { bad = 1; saved = errno; }
     f->fp = NULL;
     if (bad) {
         remove(f->tmp_path);

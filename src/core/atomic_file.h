@@ -1,5 +1,6 @@
-/* Atomic file writing: write to "<path>.tmp.<pid>", then rename over <path>, so a reader (or a crash) never sees a
- * half-written file. */
+/* Atomic file writing: write to "<path>.tmp.<pid>" (created with O_EXCL|O_NOFOLLOW), fsync, then rename over
+ * <path>, so a reader (or a crash) never sees a half-written file. For one file; a run's files go together through
+ * core/result_set.h. */
 #ifndef TLDR_CORE_ATOMIC_FILE_H
 #define TLDR_CORE_ATOMIC_FILE_H
 

@@ -18,6 +18,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "core/atomic_file.h"
 #include "core/result_set.h"
 #include "rs_fixture.h"
 #include "tap.h"
@@ -464,6 +465,36 @@ static void full_disk(void)
     umount2(mnt, MNT_DETACH);
 }
 
+/* The single-file writer kept beside result sets: a symlink planted at its temporary name is not followed. */
+static void atomic_single(void)
+{
+    char path[1024], tmp[1100], victim[1024];
+    snprintf(path, sizeof path, "%s/single.txt", g_root);
+    snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+    snprintf(victim, sizeof victim, "%s/single-victim.txt", g_root);
+    FILE *v = fopen(victim, "w");
+    fputs("untouched\n", v);
+    fclose(v);
+    symlink(victim, tmp);
+    tldr_atomic_file f;
+    tldr_error err = {0};
+    tldr_status st = tldr_atomic_open(&f, path, &err);
+    char got[64] = "";
+    v = fopen(victim, "r");
+    if (!fgets(got, sizeof got, v)) got[0] = '\0';
+    fclose(v);
+    tap_ok(st == TLDR_ERR_IO && strstr(err.msg, "File exists") && strcmp(got, "untouched\n") == 0,
+           "tldr_atomic_open refuses a symlink planted at its temporary name, target untouched");
+    unlink(tmp);
+    st = tldr_atomic_open(&f, path, &err);
+    if (st == TLDR_OK) fputs("written\n", f.fp);
+    st = st == TLDR_OK ? tldr_atomic_commit(&f, &err) : st;
+    v = fopen(path, "r");
+    if (!v || !fgets(got, sizeof got, v)) got[0] = '\0';
+    if (v) fclose(v);
+    tap_ok(st == TLDR_OK && strcmp(got, "written\n") == 0 && !exists(tmp), "tldr_atomic_commit renames into place");
+}
+
 int main(void)
 {
     const char *tmp = getenv("TMPDIR");
@@ -475,6 +506,7 @@ int main(void)
     planted();
     kills();
     concurrent();
+    atomic_single();
     full_disk();
     rs_rmtree(g_root);
     return tap_done();
