@@ -1,9 +1,9 @@
-/* Result files: the report's writers, each file written atomically. */
+/* Result files: the report's writers into one result set (core/result_set.h). */
 #include "app/results.h"
 
 #include <stdio.h>
 
-#include "core/atomic_file.h"
+#include "core/result_set.h"
 #include "report/export_plan.h"
 #include "report/report.h"
 
@@ -24,25 +24,24 @@ tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_resul
         r.export_formats = exporting->formats;
         if (st != TLDR_OK) tldr_error_prefix(err, "export: ");
     }
-    if (st == TLDR_OK) st = tldr_mkdir_p(dir, err);
+    /* every file into one result set: DIR is the old set until the commit swaps the new one in whole */
+    tldr_result_set *rs = NULL;
+    if (st == TLDR_OK) st = tldr_result_set_begin(&rs, dir, err);
     int n;
     const tldr_writer *w = tldr_report_writers(&n);
     for (int k = 0; k < n && st == TLDR_OK; k++) {
         if (w[k].applies && !w[k].applies(&r)) continue;
-        char path[4096], file[256];
-        if (snprintf(path, sizeof path, "%s/%s", dir, tldr_writer_file(&w[k], &r, file, sizeof file)) >= (int)sizeof path) {
-            st = tldr_error_set(err, TLDR_ERR_IO, "%s: output path too long", dir);
-            break;
-        }
-        tldr_atomic_file f;
-        if ((st = tldr_atomic_open(&f, path, err)) != TLDR_OK) break;
-        st = w[k].write(&r, f.fp, err);
-        if (st == TLDR_OK) st = tldr_atomic_commit(&f, err);
-        else {
-            tldr_atomic_abort(&f);
-            tldr_error_prefix(err, "%s: ", path);
-        }
+        char file[256];
+        FILE *f = NULL;
+        tldr_writer_file(&w[k], &r, file, sizeof file);
+        if ((st = tldr_result_set_open(rs, file, &f, err)) != TLDR_OK) break;
+        st = w[k].write(&r, f, err);
+        if (st != TLDR_OK) tldr_error_prefix(err, "%s/%s: ", dir, file);
+        const tldr_status cst = tldr_result_set_close(rs, f, err);
+        if (st == TLDR_OK) st = cst;
     }
+    if (st == TLDR_OK) st = tldr_result_set_commit(&rs, err);
+    else tldr_result_set_abort(&rs);
     tldr_export_table_free(table);
     tldr_export_plan_free(plan);
     tldr_schedule_free(r.schedule);

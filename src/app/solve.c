@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "app/results.h"
+#include "core/result_set.h"
 #include "io/problem.h"
 #include "pipeline/pipeline.h"
 #include "task/objective.h"
@@ -44,8 +45,12 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     tldr_status st = tldr_problem_load(path, &p, err);
     if (st != TLDR_OK) return st;
     char dir[4096];
-    if (opt && opt->outdir) snprintf(dir, sizeof dir, "%s", opt->outdir);
-    else snprintf(dir, sizeof dir, "results/%s", p.name);
+    if (snprintf(dir, sizeof dir, "%s", opt && opt->outdir ? opt->outdir : "") >= (int)sizeof dir)
+        return tldr_error_set(err, TLDR_ERR_INPUT, "-o: the output directory's path is %zu characters long (at most "
+                              "%zu)", strlen(opt->outdir), sizeof dir - 1);
+    if (!dir[0]) snprintf(dir, sizeof dir, "results/%s", p.name);
+    /* before a long solve: a directory that cannot receive the results is refused now, with nothing created */
+    if ((st = tldr_output_dir_check(dir, err)) != TLDR_OK) return st;
     FILE *log = opt ? opt->log : NULL;
 
     tldr_task *t = NULL;

@@ -180,7 +180,7 @@ static void test_paper_cmd(const char *dir)
         free(s);
     }
     tap_ok(!dir_has_tmp(outdir), "no temporary files left in outdir");
-    tap_ok(tldr_app_paper("/dev/null/paper", NULL, &err) == TLDR_ERR_IO, "uncreatable outdir reported: %s",
+    tap_ok(tldr_app_paper("/dev/null/paper", NULL, &err) == TLDR_ERR_INPUT, "an outdir under a file is refused: %s",
            err.msg);
     tap_ok(tldr_app_paper(NULL, NULL, &err) == TLDR_OK, "table only (no outdir, no output) works");
     remove_dir(outdir);

@@ -88,5 +88,35 @@ grep -q '"constraint_margins"' "$tmp/lev/summary.json" && grep -q '"contacts_s"'
 ok $? "summary.json has constraint margins and per-rod contact intervals"
 if grep -q '"solve_seconds"' "$tmp/lev/reference.json"; then ok 1 "reference.json has no timings"; else ok 0 "reference.json has no timings"; fi
 
+# Results are one set: a folder that held another problem's results holds no stale file afterwards (V5), and a run
+# that fails leaves the old set exactly as it was.
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/set" >/dev/null 2>&1
+"$exe" solve "$root/problems/leverage.yaml" -o "$tmp/set" >/dev/null 2>&1; rc=$?
+[ "$rc" -eq 0 ] && [ ! -e "$tmp/set/schedule.svg" ] && [ -s "$tmp/set/rods.svg" ]
+ok $? "solving leverage into roll-ideal's folder leaves no stale schedule.svg (exit $rc)"
+before=$(cd "$tmp/set" && ls -A | sort | tr '\n' ' '; cat reference.json)
+"$exe" solve "$tmp/short.yaml" -o "$tmp/set" >/dev/null 2>&1; rc=$?
+after=$(cd "$tmp/set" && ls -A | sort | tr '\n' ' '; cat reference.json)
+[ "$rc" -eq 1 ] && [ "$before" = "$after" ]; ok $? "a failed solve leaves the old set untouched (exit $rc)"
+[ -z "$(ls -A "$tmp" | grep '\.tmp-\|\.old-')" ]; ok $? "no temporary directories left beside the sets"
+
+# A folder that is not a result set is never replaced; an over-long -o is refused before anything is created (V4).
+mkdir "$tmp/mine" && echo keep >"$tmp/mine/notes.txt"
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/mine" >/dev/null 2>"$tmp/stderr"; rc=$?
+[ "$rc" -eq 2 ] && [ "$(cat "$tmp/mine/notes.txt")" = keep ]; ok $? "a non-result folder as -o is refused, exit 2: $(msg "$tmp/stderr")"
+long="$tmp/$(printf 'd%.0s' $(seq 1 200))/$(printf 'e%.0s' $(seq 1 4000))"
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$long" >/dev/null 2>"$tmp/stderr"; rc=$?
+[ "$rc" -eq 2 ] && [ ! -e "$tmp/$(printf 'd%.0s' $(seq 1 200))" ]; ok $? "-o of 4200 characters: exit 2, nothing created ($(msg "$tmp/stderr"))"
+
+# Two solves into one folder at once: the folder ends as one complete solo result.
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/solo" >/dev/null 2>&1
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/race" >/dev/null 2>&1 &
+pid=$!
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/race" >/dev/null 2>&1; rc1=$?
+wait "$pid"; rc2=$?
+[ "$rc1" -eq 0 ] && [ "$rc2" -eq 0 ] && [ "$(cd "$tmp/race" && ls -A | sort)" = "$(cd "$tmp/solo" && ls -A | sort)" ] &&
+    cmp -s "$tmp/race/reference.json" "$tmp/solo/reference.json" && cmp -s "$tmp/race/schedule.csv" "$tmp/solo/schedule.csv"
+ok $? "two concurrent solves into one folder: it holds one complete solo result"
+
 echo "1..$n"
 [ "$fails" -eq 0 ]
