@@ -121,6 +121,7 @@ typedef struct tldr_problem {
                                        touches down [m/s]; default 0.02 */
         double touchdown_time_s;   /* limits.touchdown_time > 0: the approach slows as gap / touchdown_time before
                                       touch-down [s]; default 0.02 */
+        tldr_src_loc margin_loc;   /* the last margin key given (0,0: none) */
     } limits;
 
     tldr_objective_kind objective; /* objective, default min_time */

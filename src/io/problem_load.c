@@ -243,20 +243,32 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
     return TLDR_OK;
 }
 
+/* limits: the ideal pusher's force bound, and the margins of a rod schedule (robot.rods). Which keys fit the model is
+ * checked once the whole file is read (check_limits). */
 static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
-    static const char *const keys[] = {"max_force"};
+    static const char *const keys[] = {"max_force", "min_shell_force", "min_edge_force", "friction_margin",
+                                       "touchdown_speed", "touchdown_time"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "limits", keys, COUNT(keys)));
     for (size_t i = 0; i < map->n / 2; i++) {
         size_t k;
         TRY(pv_key(c, map, i, "limits", keys, COUNT(keys), seen, &k, path));
-        const yt_node *v = map->items[2 * i + 1];
-        TRY(pv_ranged(c, map->items[2 * i], v, path, &range_force, &p->limits.max_force_N));
-        p->limits.max_force_loc = loc_of(v);
+        const yt_node *v = map->items[2 * i + 1], *kn = map->items[2 * i];
+        switch (k) {
+        case 0:
+            TRY(pv_ranged(c, kn, v, path, &range_force, &p->limits.max_force_N));
+            p->limits.max_force_loc = loc_of(v);
+            break;
+        case 1: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.min_shell_force)); break;
+        case 2: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.min_edge_force)); break;
+        case 3: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.friction_margin)); break;
+        case 4: TRY(pv_ranged(c, kn, v, path, &range_touchdown_speed, &p->limits.touchdown_speed_mps)); break;
+        default: TRY(pv_ranged(c, kn, v, path, &range_touchdown_time, &p->limits.touchdown_time_s)); break;
+        }
+        if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
-    if (!seen[0]) return missing(c, key, "limits.max_force", "actuator force bound in N");
     return TLDR_OK;
 }
 
@@ -512,8 +524,8 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (!p->robot.rods.given)
             return pv_fail(c, model_key->line, model_key->col, "model %s needs robot.rods (count, stroke, max_force, ...)",
                            tldr_model_kind_name(p->model));
-        if (seen[K_LIMITS])
-            return pv_fail(c, seen[K_LIMITS]->line, seen[K_LIMITS]->col,
+        if (p->limits.max_force_loc.line)
+            return pv_fail(c, p->limits.max_force_loc.line, p->limits.max_force_loc.col,
                            "limits.max_force is for model ideal-push; with rods use robot.rods.max_force");
         if (!p->robot.rods.mass_radius_given) p->robot.rods.mass_radius_m = p->robot.radius_m;
         /* the paper's mu_rs and mu_sPole are grip fractions: outside [0, 1] they have no meaning there */
@@ -544,6 +556,11 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (p->task.type == TLDR_TASK_CLIMB)
             return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col, "task climb needs rods (model consistent)");
         if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
+        if (!p->limits.max_force_loc.line) return missing(c, seen[K_LIMITS], "limits.max_force", "actuator force bound in N");
+        if (p->limits.margin_loc.line)
+            return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
+                           "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "
+                           "touchdown_time) are for rod models; the ideal pusher has only limits.max_force");
     }
 
     if (p->objective == TLDR_OBJ_MIN_WORK && p->model != TLDR_MODEL_CONSISTENT) {

@@ -159,9 +159,15 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
 
     entry(out, 0, 0, "model", tldr_model_kind_name(p->model), NULL);
 
+    fputs("limits:\n", out);
     if (!p->robot.rods.given) {
-        fputs("limits:\n", out);
         number_entry(out, 2, 0, "max_force", p->limits.max_force_N, "N");
+    } else {
+        number_entry(out, 2, 0, "min_shell_force", p->limits.min_shell_force, "share of M g the shell carries while rolling");
+        number_entry(out, 2, 0, "min_edge_force", p->limits.min_edge_force, "share of M g the edge carries while pivoting");
+        number_entry(out, 2, 0, "friction_margin", p->limits.friction_margin, "friction use <= 1 - margin (shell, edge)");
+        number_entry(out, 2, 0, "touchdown_speed", p->limits.touchdown_speed_mps, "m/s, fastest tip touch-down");
+        number_entry(out, 2, 0, "touchdown_time", p->limits.touchdown_time_s, "s, tip approach <= gap / time + speed");
     }
 
     entry(out, 0, 0, "objective", tldr_objective_kind_name(p->objective), NULL);

@@ -1,0 +1,10 @@
+name: t
+robot:
+  radius: 0.4
+  mass: 25
+task:
+  type: roll
+  distance: 1.0
+limits:
+  max_force: 10
+  min_shell_force: 0.2
