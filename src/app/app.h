@@ -19,6 +19,19 @@ typedef struct tldr_app_solve_options {
  * directory (nothing when anything fails). */
 tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, tldr_error *err);
 
+typedef struct tldr_app_export_options {
+    const char *schedule_dir; /* the solve's results folder (NULL: results/<name>) */
+    const char *outdir;       /* NULL: <schedule_dir>/firmware */
+    const char *rate;         /* "--rate HZ" instead of export.rate (NULL: the file's) */
+    const char *formats;      /* "--format header,csv,json" instead of export.formats (NULL: the file's) */
+    FILE *out;
+} tldr_app_export_options;
+
+/* `tldropt export FILE`: the firmware setpoint tables of FILE's stored schedule (its results folder's schedule.csv)
+ * at FILE's export settings, or the options', into their own result set. TLDR_ERR_INFEASIBLE when the quantisation
+ * budget exceeds a bound (the message gives the numbers and a rate that meets every bound). */
+tldr_status tldr_app_export(const char *path, const tldr_app_export_options *opt, tldr_error *err);
+
 /* `tldropt check FILE`: validates FILE and prints the fully defaulted problem (itself a valid problem file). */
 tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err);
 

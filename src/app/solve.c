@@ -6,13 +6,15 @@
 #include <string.h>
 
 #include "app/results.h"
+#include "app/stored.h"
 #include "core/result_set.h"
 #include "io/problem.h"
 #include "pipeline/pipeline.h"
 #include "task/objective.h"
 
 /* The closing lines: the optimum, the final mesh, how it holds between the points, where the files went. */
-static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_result *res, const char *dir)
+static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_result *res, const char *dir,
+                          int exported)
 {
     if (!out) return;
     const tldr_solution *s = &res->final.solution;
@@ -36,7 +38,7 @@ static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_res
             tol > 0 && rr->final.worst > tol && t->solve.refine_passes == 0
                 ? " (transcription.refine_passes > 0 refines the mesh until it is below refine_tol)" : "");
     fprintf(out, "wrote %s/ (schedule.csv, summary.json, SVG plots%s)\n", dir,
-            t->has_rods ? ", firmware setpoints" : "");
+            exported ? ", firmware setpoints" : "");
 }
 
 tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, tldr_error *err)
@@ -62,15 +64,16 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     st = tldr_pipeline_run(t, &ps, &res, err);
     if (log && res.findings.warnings[0]) fprintf(log, "tldropt: warning: %s: %s\n", t->info.name, res.findings.warnings);
     tldr_export_settings exporting;
-    tldr_export_settings_default(&exporting);
+    tldr_app_export_settings(&p, &exporting);
     tldr_export_budget budget;
     memset(&budget, 0, sizeof budget);
-    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &exporting, &budget, err);
+    const int export_on = t->has_rods && p.export_.enabled;
+    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, export_on ? &exporting : NULL, &budget, err);
     if (st == TLDR_OK) {
         if (log && res.record.last.outcome == TLDR_SOLVED_ACCEPTABLE)
             fprintf(log, "tldropt: warning: %s: converged only to the acceptable tolerance\n", t->info.name);
-        print_outcome(opt ? opt->out : NULL, t, &res, dir);
-        if (opt && opt->out && t->has_rods) tldr_export_budget_print(&budget, opt->out, "export: ");
+        print_outcome(opt ? opt->out : NULL, t, &res, dir, export_on);
+        if (opt && opt->out && export_on) tldr_export_budget_print(&budget, opt->out, "export: ");
     } else if (err && (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
         const size_t n = strlen(err->msg);
         snprintf(err->msg + n, sizeof err->msg - n, " (%s: nothing written)", t->info.name);

@@ -14,6 +14,9 @@ static const char *usage_text =
     "                 solve the problem in FILE (YAML, SI units; see docs/problem-format.md) and write\n"
     "                 schedule.csv, summary.json and SVG plots into DIR (default results/<name>/).\n"
     "                 --progress prints one line per Ipopt iteration on stderr.\n"
+    "  export FILE [--rate HZ] [--format header,csv,json] [--schedule DIR] [-o DIR]\n"
+    "                 the firmware setpoint tables of FILE's stored schedule (DIR/schedule.csv, default\n"
+    "                 results/<name>/) into -o DIR (default <schedule dir>/firmware/); see docs/export-format.md\n"
     "  check FILE     validate FILE and print the fully defaulted problem, with units\n"
     "  paper [-o DIR] reproduce the numbers of Zevering et al. (2024) (printed vs corrected equations) and\n"
     "                 write its figures as SVG into DIR (default results/paper/)\n"
@@ -40,20 +43,26 @@ static int finish(tldr_status st, const tldr_error *err)
     return tldr_status_exit_code(st);
 }
 
-/* "FILE [-o DIR] [--progress]" style arguments shared by the commands. */
+/* "FILE [-o DIR] [--progress] ..." style arguments shared by the commands; each command allows some (ALLOW_*). */
+enum { ALLOW_PROGRESS = 1, ALLOW_EXPORT = 2 };
 typedef struct cmd_args {
-    const char *file, *outdir;
+    const char *file, *outdir, *schedule, *rate, *format;
     int progress;
 } cmd_args;
 
-static int parse_args(int argc, char **argv, int want_file, int allow_progress, cmd_args *a)
+static int parse_args(int argc, char **argv, int want_file, int allow, cmd_args *a)
 {
     memset(a, 0, sizeof *a);
     for (int i = 0; i < argc; i++) {
-        if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) {
-            if (i + 1 >= argc) return usage_error("option %s needs a directory", argv[i]);
-            a->outdir = argv[++i];
-        } else if (allow_progress && strcmp(argv[i], "--progress") == 0) {
+        const char **value = NULL;
+        if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) value = &a->outdir;
+        else if ((allow & ALLOW_EXPORT) && strcmp(argv[i], "--schedule") == 0) value = &a->schedule;
+        else if ((allow & ALLOW_EXPORT) && strcmp(argv[i], "--rate") == 0) value = &a->rate;
+        else if ((allow & ALLOW_EXPORT) && strcmp(argv[i], "--format") == 0) value = &a->format;
+        if (value) {
+            if (i + 1 >= argc) return usage_error("option %s needs a value", argv[i]);
+            *value = argv[++i];
+        } else if ((allow & ALLOW_PROGRESS) && strcmp(argv[i], "--progress") == 0) {
             a->progress = 1;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             return usage_error("unknown option '%s'", argv[i]);
@@ -80,11 +89,21 @@ static int cmd_check(int argc, char **argv)
 static int cmd_solve(int argc, char **argv)
 {
     cmd_args a;
-    int rc = parse_args(argc, argv, 1, 1, &a);
+    int rc = parse_args(argc, argv, 1, ALLOW_PROGRESS, &a);
     if (rc) return rc;
     tldr_error err = {0};
     const tldr_app_solve_options opt = {a.outdir, a.progress, stdout, stderr};
     return finish(tldr_app_solve(a.file, &opt, &err), &err);
+}
+
+static int cmd_export(int argc, char **argv)
+{
+    cmd_args a;
+    int rc = parse_args(argc, argv, 1, ALLOW_EXPORT, &a);
+    if (rc) return rc;
+    tldr_error err = {0};
+    const tldr_app_export_options opt = {a.schedule, a.outdir, a.rate, a.format, stdout};
+    return finish(tldr_app_export(a.file, &opt, &err), &err);
 }
 
 static int cmd_paper(int argc, char **argv)
@@ -113,6 +132,7 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "solve") == 0) return cmd_solve(argc - 2, argv + 2);
     if (strcmp(cmd, "check") == 0) return cmd_check(argc - 2, argv + 2);
+    if (strcmp(cmd, "export") == 0) return cmd_export(argc - 2, argv + 2);
     if (strcmp(cmd, "paper") == 0) return cmd_paper(argc - 2, argv + 2);
     return usage_error("unknown command '%s'", cmd);
 }

@@ -47,6 +47,11 @@ typedef enum tldr_warm_start_kind {
 #define TLDR_MAX_SCHEDULE 32     /* entries in contact.schedule */
 #define TLDR_SCHEDULE_NONE (-1)  /* a schedule entry in which no rod touches the ground (coast) */
 
+/* export.formats bits (the same values as TLDR_EXPORT_FORMAT_* of src/export/export.h) */
+#define TLDR_PROBLEM_EXPORT_HEADER 1u
+#define TLDR_PROBLEM_EXPORT_CSV 2u
+#define TLDR_PROBLEM_EXPORT_JSON 4u
+
 /* 1-based position of a key's value in the source file (0,0 when the value is a default). */
 typedef struct tldr_src_loc {
     int line, col;
@@ -147,6 +152,18 @@ typedef struct tldr_problem {
         tldr_src_loc sequencing_loc, warm_start_loc, schedule_loc; /* values' positions (0,0 for defaults) */
         tldr_src_loc schedule_item_loc[TLDR_MAX_SCHEDULE];
     } contact;
+
+    /* export: the firmware setpoint tables that solve writes beside the schedule (docs/export-format.md); rods only */
+    struct {
+        int enabled;              /* export.enabled, default true */
+        double rate_hz;           /* export.rate [Hz], 1 .. 100000, default 200 */
+        unsigned formats;         /* export.formats: bits TLDR_PROBLEM_EXPORT_* (header 1, csv 2, json 4), default all */
+        double extension_bound_m; /* export.extension_bound [m], player vs plan, default 5e-5 */
+        double velocity_bound_mps; /* export.velocity_bound [m/s], default 1e-3 */
+        double force_bound_N;     /* export.force_bound [N], default 0.5 */
+        int check_points;         /* export.check_points, comparison times per knot interval, 1 .. 1000, default 20 */
+        tldr_src_loc loc;         /* the export: key (0,0: absent) */
+    } export_;
 
     struct {
         tldr_transcription_kind method; /* transcription.method: trapezoid (default) | hermite-simpson */

@@ -16,6 +16,7 @@
 
 #include "io/problem_names.h"
 #include "io/problem_ranges.h"
+#include "io/problem_sections.h"
 #include "io/problem_values.h"
 #include "io/scalar.h"
 #include "io/yaml_tree.h"
@@ -71,6 +72,7 @@ void tldr_problem_defaults(tldr_problem *p)
     p->limits.friction_margin = 0.1;
     p->limits.touchdown_speed_mps = 0.02;
     p->limits.touchdown_time_s = 0.02;
+    tldr_problem_export_defaults(p);
     p->objective = TLDR_OBJ_MIN_TIME;
     p->horizon_s = TLDR_DEFAULT_HORIZON_S;
     p->transcription.method = TLDR_TRANS_TRAPEZOID;
@@ -442,12 +444,12 @@ static tldr_status check_scheduled_keys(const pv_ctx *c, const tldr_problem *p)
 
 enum top_key {
     K_NAME, K_ROBOT, K_WORLD, K_TASK, K_MODEL, K_LIMITS, K_OBJECTIVE, K_HORIZON, K_TRANSCRIPTION, K_SOLVER,
-    K_REGULARIZATION, K_CONTACT, K_JERK_REGULARIZATION
+    K_REGULARIZATION, K_CONTACT, K_JERK_REGULARIZATION, K_EXPORT
 };
 
 static const char *const top_keys[] = {"name",   "robot",     "world",   "task",          "model",  "limits",
                                        "objective", "horizon", "transcription", "solver", "regularization",
-                                       "contact", "jerk_regularization"};
+                                       "contact", "jerk_regularization", "export"};
 
 static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, const yt_node *v, const char *path,
                                  tldr_problem *p)
@@ -476,6 +478,7 @@ static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, c
     case K_REGULARIZATION: return pv_ranged(c, kn, v, path, &range_weight, &p->regularization);
     case K_CONTACT: return load_contact(c, kn, v, p);
     case K_JERK_REGULARIZATION: return pv_ranged(c, kn, v, path, &range_weight, &p->jerk_regularization);
+    case K_EXPORT: return tldr_problem_load_export(c, kn, v, p);
     }
     return TLDR_OK;
 }
@@ -557,6 +560,9 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
             return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col, "task climb needs rods (model consistent)");
         if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
         if (!p->limits.max_force_loc.line) return missing(c, seen[K_LIMITS], "limits.max_force", "actuator force bound in N");
+        if (seen[K_EXPORT])
+            return pv_fail(c, seen[K_EXPORT]->line, seen[K_EXPORT]->col,
+                           "export: the firmware tables are rod setpoints; the ideal pusher has no rods");
         if (p->limits.margin_loc.line)
             return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
                            "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "

@@ -189,6 +189,20 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         print_schedule(out, p);
         entry(out, 2, 0, "warm_start", tldr_warm_start_kind_name(p->contact.warm_start),
               "implicit: start from the scheduled solution?");
+        fputs("export:\n", out);
+        entry(out, 2, 0, "enabled", p->export_.enabled ? "true" : "false", "firmware setpoint tables beside the schedule");
+        number_entry(out, 2, 0, "rate", p->export_.rate_hz, "Hz");
+        char formats[64] = "[";
+        static const char *const names[] = {"header", "csv", "json"};
+        for (unsigned k = 0, n = 0; k < 3; k++)
+            if (p->export_.formats & (1u << k))
+                snprintf(formats + strlen(formats), sizeof formats - strlen(formats), "%s%s", n++ ? ", " : "", names[k]);
+        strcat(formats, "]");
+        entry(out, 2, 0, "formats", formats, NULL);
+        number_entry(out, 2, 0, "extension_bound", p->export_.extension_bound_m, "m, player vs plan");
+        number_entry(out, 2, 0, "velocity_bound", p->export_.velocity_bound_mps, "m/s");
+        number_entry(out, 2, 0, "force_bound", p->export_.force_bound_N, "N");
+        int_entry(out, 2, "check_points", p->export_.check_points, "comparison times per knot interval");
     }
 
     fputs("transcription:\n", out);

@@ -4,7 +4,7 @@
  * the phase's model by name and unit (report/csv_schedule.c). Given the task's OCP description (its phases' models
  * and the transcription), the states and controls are read by name, the mesh follows from the point times (trapezoid:
  * every point is a node; Hermite–Simpson: nodes and midpoints alternate), and the outputs and state derivatives are
- * re-evaluated from the model, so the interpolant is the solve's to the CSV's 9 significant digits. */
+ * re-evaluated from the model: the CSV holds every number exactly, so the interpolant is the solve's. */
 #ifndef TLDR_SCHEDULE_SOLUTION_CSV_H
 #define TLDR_SCHEDULE_SOLUTION_CSV_H
 

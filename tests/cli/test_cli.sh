@@ -118,5 +118,21 @@ wait "$pid"; rc2=$?
     cmp -s "$tmp/race/reference.json" "$tmp/solo/reference.json" && cmp -s "$tmp/race/schedule.csv" "$tmp/solo/schedule.csv"
 ok $? "two concurrent solves into one folder: it holds one complete solo result"
 
+# The firmware export: solve writes it beside the schedule; `export` rebuilds it from the stored schedule.csv exactly.
+for f in schedule_leverage.h setpoints.csv setpoints.json; do
+    [ -s "$tmp/lev/$f" ]; ok $? "solve wrote $f"
+done
+"$exe" export "$root/problems/leverage.yaml" --schedule "$tmp/lev" -o "$tmp/fw" >/dev/null 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "export from the stored schedule exits 0 ($(msg "$tmp/stderr"))"
+cmp -s "$tmp/lev/setpoints.csv" "$tmp/fw/setpoints.csv" && cmp -s "$tmp/lev/schedule_leverage.h" "$tmp/fw/schedule_leverage.h"
+ok $? "export from schedule.csv gives the solve's tables byte for byte"
+"$exe" export "$root/problems/leverage.yaml" --schedule "$tmp/lev" -o "$tmp/fw3" --rate 3 >/dev/null 2>"$tmp/stderr"; rc=$?
+[ "$rc" -eq 1 ] && grep -q "try a rate >=" "$tmp/stderr" && [ ! -e "$tmp/fw3" ]
+ok $? "a rate too low for the schedule is refused, exit 1, nothing written ($(msg "$tmp/stderr"))"
+"$exe" export "$root/problems/leverage.yaml" --schedule "$tmp/lev" --format xml >/dev/null 2>&1; rc=$?
+ok $(( rc != 2 )) "an unknown --format exits 2 (got $rc)"
+"$exe" export "$root/problems/roll-ideal.yaml" --schedule "$tmp/out" >/dev/null 2>&1; rc=$?
+ok $(( rc != 2 )) "export of a rod-less problem exits 2 (got $rc)"
+
 echo "1..$n"
 [ "$fails" -eq 0 ]

@@ -1,0 +1,48 @@
+/* A stored schedule (stored.h). */
+#include "app/stored.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "export/export.h"
+#include "schedule/solution_csv.h"
+
+void tldr_app_export_settings(const tldr_problem *p, tldr_export_settings *es)
+{
+    tldr_export_settings_default(es);
+    es->rate_hz = p->export_.rate_hz;
+    es->formats = p->export_.formats; /* the same bits (io/problem.h) */
+    es->extension_bound_m = p->export_.extension_bound_m;
+    es->velocity_bound_mps = p->export_.velocity_bound_mps;
+    es->force_bound_N = p->export_.force_bound_N;
+    es->check_points = p->export_.check_points;
+}
+
+void tldr_stored_free(tldr_stored *s)
+{
+    tldr_schedule_free(s->schedule);
+    tldr_solution_free(&s->solution);
+    tldr_task_free(s->task);
+    memset(s, 0, sizeof *s);
+}
+
+tldr_status tldr_stored_load(tldr_stored *s, const char *path, const char *dir, tldr_error *err)
+{
+    memset(s, 0, sizeof *s);
+    tldr_status st = tldr_problem_load(path, &s->problem, err);
+    if (st != TLDR_OK) return st;
+    if (dir) snprintf(s->dir, sizeof s->dir, "%s", dir);
+    else snprintf(s->dir, sizeof s->dir, "results/%s", s->problem.name);
+    if ((st = tldr_task_build(&s->task, &s->problem, err)) != TLDR_OK) return st;
+    char csv[4200];
+    snprintf(csv, sizeof csv, "%s/schedule.csv", s->dir);
+    FILE *f = fopen(csv, "r");
+    if (!f)
+        return tldr_error_set(err, TLDR_ERR_IO, "%s: cannot open (%s): solve %s first, or give --schedule DIR", csv,
+                              strerror(errno), path);
+    st = tldr_solution_read_csv(s->task->spec, f, csv, &s->solution, err);
+    fclose(f);
+    if (st == TLDR_OK) st = tldr_schedule_create(&s->schedule, s->task->spec, &s->solution, err);
+    return st;
+}
