@@ -14,6 +14,7 @@ model_sources = files(
   'consistent.c',
   'consistent_gen.c',
   'consistent_geometry.c',
+  'consistent_statics.c',
   'consistent_lever.c',
   'consistent_implicit.c',
   'consistent_implicit_gen.c',
