@@ -2,6 +2,7 @@
 subdir('core')
 subdir('model')
 subdir('plot')
+subdir('sim')
 subdir('io')
 subdir('ocp')
 subdir('solver')

@@ -1,0 +1,142 @@
+/* The referee on hand-made rod programs (synthetic.h): a push that respects every limit replays as verified; the
+ * same program through actuators with half the force limit fails on saturation; touching down fast fails with the
+ * touch-down speed and its contact force peak. Also checks the outputs (CSV, JSON, SVG) of a run. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim/sim.h"
+#include "synthetic.h"
+#include "tap.h"
+
+static synth S;
+
+static void base_program(synth *s)
+{
+    memset(s, 0, sizeof *s);
+    tldr_consistent_params_default(&s->p); /* paper robot, Earth, 10 rods, 50 N, 0.1 m/s */
+    s->theta0 = 0.12;
+    s->v_touch = 0.01;
+    s->F_push = 30.0;
+    s->zeta_end = 0.36;
+    s->v_retract = 0.05;
+    s->t_final = 2.4;
+}
+
+static const tldr_sim_verification *replay(const synth *s, const tldr_consistent_params *robot, tldr_sim **sim,
+                                           const char *what)
+{
+    tldr_sim_settings set;
+    tldr_sim_settings_default(&set);
+    set.settle_s = 0.5;
+    tldr_sim_task task;
+    synth_task(s, 0.0, &task);
+    tldr_error err = {TLDR_OK, ""};
+    *sim = NULL;
+    tldr_status st = tldr_sim_create(sim, robot, &set, &task, &err);
+    if (st == TLDR_OK) st = tldr_sim_run(*sim, synth_setpoints, (void *)s, synth_plan, (void *)s, &err);
+    if (!tap_ok(st == TLDR_OK, "%s: replay runs (%s)", what, err.msg)) return NULL;
+    const tldr_sim_verification *v = tldr_sim_get_verification(*sim);
+    tap_diag("%s: %s", what, v->verdict);
+    return v;
+}
+
+static size_t count_lines(const char *buf)
+{
+    size_t n = 0;
+    for (const char *c = buf; *c; c++) n += *c == '\n';
+    return n;
+}
+
+static void check_outputs(tldr_sim *sim)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    tldr_error err = {TLDR_OK, ""};
+    tldr_status st = tldr_sim_write_csv(sim, f, &err);
+    fclose(f);
+    const tldr_sim_verification *v = tldr_sim_get_verification(sim);
+    const size_t rows = count_lines(buf) - 1, want = (size_t)floor(v->t_end_s * 200.0 + 1e-9) + 1;
+    tap_ok(st == TLDR_OK && strncmp(buf, "t [s],X [m],Y [m],theta [rad],l_0 [m]", 37) == 0 &&
+               strstr(buf, ",N_shell_ground [N],T_shell_ground [N],N_tip0_ground [N]") &&
+               strstr(buf, ",F_0 [N],l_ref_0 [m],track_err_0 [m]") && !strstr(buf, "shell_step"),
+           "CSV: header with units, contact and actuator columns (no step columns on flat ground)");
+    tap_ok(rows >= want && rows <= want + (size_t)v->root_events + 2,
+           "CSV: %zu rows = %zu at 200 Hz + events (%ld root events)", rows, want, v->root_events);
+    free(buf);
+    buf = NULL;
+    f = open_memstream(&buf, &len);
+    fputs("{\n", f);
+    st = tldr_sim_write_verification_json(sim, f, &err);
+    fputs("\n}\n", f);
+    fclose(f);
+    int depth = 0, min_depth = 0;
+    for (const char *c = buf; *c; c++) {
+        depth += (*c == '{' || *c == '[') - (*c == '}' || *c == ']');
+        if (depth < min_depth) min_depth = depth;
+    }
+    tap_ok(st == TLDR_OK && depth == 0 && min_depth == 0 && strstr(buf, "\"verification\": {") &&
+               strstr(buf, "\"verdict\": \"verified\"") && strstr(buf, "\"residual_J\": "),
+           "JSON: a balanced \"verification\" object with the verdict and the energy balance");
+    free(buf);
+    const char *path = "test_sim_referee_verify.svg";
+    st = tldr_sim_plot(sim, path, "synthetic push", &err);
+    f = fopen(path, "r");
+    char head[256] = "";
+    size_t got = f ? fread(head, 1, sizeof head - 1, f) : 0;
+    if (f) fclose(f);
+    head[got] = '\0';
+    tap_ok(st == TLDR_OK && strstr(head, "<svg"), "verify.svg written (%s)", err.msg);
+    if (!getenv("KEEP_SVG")) remove(path);
+}
+
+int main(void)
+{
+    /* 1. a sound program: slow touch-down (10 mm/s), 30 N of 50 N, rod speed below 0.1 m/s */
+    base_program(&S);
+    const int built = synth_build(&S);
+    if (!tap_ok(built == 0, "program fits: touch at %.3f s, push until %.3f s, plan ends at %.4f rad", S.t_touch,
+                S.t_push_end, S.th[S.n - 1]))
+        return tap_done();
+    tldr_sim *sim = NULL;
+    const tldr_sim_verification *v = replay(&S, &S.p, &sim, "sound push");
+    if (v) {
+        tap_ok(v->verified, "sound push: verified (%s)", v->verdict);
+        tap_ok(v->tracking_max_m[0] < 0.5 * 5e-3 && v->force_max_N[0] > 0.9 * S.F_push &&
+                   v->saturated_s[0] == 0.0 && v->touchdowns >= 1 && v->touchdown_max_mps < 0.02,
+               "sound push: rod 0 tracks within %.2f mm, pushes %.1f N unsaturated, %d touch-downs, fastest %.4f m/s",
+               1e3 * v->tracking_max_m[0], v->force_max_N[0], v->touchdowns, v->touchdown_max_mps);
+        tap_ok(fabs(v->theta_plan_end_rad - S.th[S.n - 1]) < 0.02,
+               "sound push: roll angle at the plan's end %.4f rad, plan %.4f rad", v->theta_plan_end_rad, S.th[S.n - 1]);
+        check_outputs(sim);
+    }
+    tldr_sim_free(sim);
+
+    /* 2. the same program through actuators with half the force limit */
+    tldr_consistent_params weak = S.p;
+    weak.F_max = 0.5 * S.p.F_max;
+    v = replay(&S, &weak, &sim, "half force limit");
+    if (v)
+        tap_ok(!v->verified && strstr(v->verdict, "rod 0 at its force limit 25 N") && v->saturated_s[0] > 0.1,
+               "half force limit: fails on saturation, %.3f s at 25 N (%s)", v->saturated_s[0], v->verdict);
+    tldr_sim_free(sim);
+
+    /* 3. the same push after a fast touch-down: rod 0 meets the ground at 0.1 m/s */
+    synth fast;
+    base_program(&fast);
+    fast.v_touch = 0.1; /* reached after 5 mm at 1 m/s^2: the tip meets the ground at sqrt(2 a 2.9 mm) = 0.076 m/s */
+    synth_build(&fast);
+    v = replay(&fast, &fast.p, &sim, "fast touch-down");
+    if (v) {
+        char want[64];
+        snprintf(want, sizeof want, "rod 0 touches down at %.2f m/s", v->touchdown_max_mps);
+        tap_ok(!v->verified && strstr(v->verdict, want) && v->touchdown_max_mps > 0.06,
+               "fast touch-down: fails with the touch-down speed %.3f m/s (%s)", v->touchdown_max_mps, v->verdict);
+        tap_ok(strstr(v->verdict, "contact force peak") && v->touchdown_peak_N > 1.0,
+               "fast touch-down: the verdict reports the contact force peak (%.1f N)", v->touchdown_peak_N);
+    }
+    tldr_sim_free(sim);
+    return tap_done();
+}
