@@ -225,6 +225,13 @@ void tldr_plant_gaps(tldr_plant *pl, const double *y, double *g)
     tldr_plant_contact_gaps(pl, y, g);
 }
 
+void tldr_plant_mass_matrix(tldr_plant *pl, const double *y, double *M)
+{
+    tldr_plant_trig(pl, y);
+    mass_matrix(pl, y);
+    memcpy(M, pl->M, sizeof(double) * (size_t)(pl->n * pl->n));
+}
+
 void tldr_plant_energy(tldr_plant *pl, const double *y, double *kinetic_J, double *potential_J)
 {
     const int n = pl->n;

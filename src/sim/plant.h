@@ -76,6 +76,9 @@ int tldr_plant_static_residual(tldr_plant *pl, const double *y, const tldr_sim_s
 /* Signed gaps of every contact (nc entries, as gap_m) into g. */
 void tldr_plant_gaps(tldr_plant *pl, const double *y, double *g);
 
+/* Mass matrix M(q) at y, row-major n x n (tests). */
+void tldr_plant_mass_matrix(tldr_plant *pl, const double *y, double *M);
+
 /* Kinetic and potential (gravity, datum y = 0) energy [J]. */
 void tldr_plant_energy(tldr_plant *pl, const double *y, double *kinetic_J, double *potential_J);
 

@@ -501,6 +501,7 @@ tldr_status tldr_sim_run(tldr_sim *sim, tldr_sim_setpoint_fn setpoints, void *se
             CVodeReInit(o.cv, t, o.y);
             memcpy(N_VGetArrayPointer(o.yq), qv, sizeof(double) * (size_t)sim->nquad);
             CVodeQuadReInit(o.cv, o.yq);
+            restarts++;
             tstop = fmin(next_hold_time(sim, t), sim->t_end);
             CVodeSetStopTime(o.cv, tstop);
         }

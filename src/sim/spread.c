@@ -90,7 +90,7 @@ static void run_sample(const tldr_consistent_params *robot, const tldr_sim_setti
     if (st != TLDR_OK) {
         rec->completed = -1;
         rec->verified = (int)st; /* the status travels in this field on error */
-        snprintf(rec->verdict, sizeof rec->verdict, "sample %d: %s", k, e.msg);
+        snprintf(rec->verdict, sizeof rec->verdict, "sample %d: %.280s", k, e.msg);
         tldr_sim_free(sim);
         return;
     }

@@ -143,7 +143,8 @@ void sim_verify_observe(tldr_sim *sim, double t, const double *y)
     const tldr_sim_verify_settings *vs = &sim->set.verify;
     const int n = sim->plant.n, K = sim->plant.K;
     const double dt = a->started ? t - a->t_prev : 0.0, tp = sim->task.t_final_s;
-    const tldr_sim_setpoint *sp = sim->holding ? sim->sp_raw : (t <= tp ? sim->sp_raw : sim->sp_use);
+    const tldr_sim_setpoint *sp = sim_setpoints(sim, t); /* cached: the run just evaluated the plant at t */
+    if (!sp) return;
     for (int i = 0; i < K; i++) {
         const double lr = fmin(fmax(sp[i].l_m, 0.0), sim->robot.l_max), e = fabs(lr - y[3 + i]);
         if (e > v->tracking_max_m[i]) { v->tracking_max_m[i] = e; v->tracking_at_s[i] = t; }

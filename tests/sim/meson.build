@@ -1,5 +1,5 @@
 # tests for src/sim (the verification plant); longer replays are in suite 'slow'
-foreach t : ['jacobian', 'closed_forms', 'invariants']
+foreach t : ['jacobian', 'model_agreement', 'closed_forms', 'invariants']
   test('sim_' + t, executable('test_sim_' + t, 'test_sim_' + t + '.c', include_directories : test_inc,
     dependencies : [sim_dep, m_dep]), protocol : 'tap', suite : 'sim', timeout : 60)
 endforeach

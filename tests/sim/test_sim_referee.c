@@ -92,6 +92,121 @@ static void check_outputs(tldr_sim *sim)
     if (!getenv("KEEP_SVG")) remove(path);
 }
 
+
+/* A rod under the sphere that extends: the sphere rides up on it, off the ground the plan rolls on. */
+static tldr_status stilt_setpoints(void *ctx, double t, tldr_sim_setpoint *sp, tldr_error *err)
+{
+    (void)ctx; (void)err;
+    for (int i = 0; i < 10; i++) sp[i] = (tldr_sim_setpoint){0.0, 0.0, 0.0};
+    const double v = 0.04, l = fmin(v * t, 0.04);
+    sp[0] = (tldr_sim_setpoint){l, l < 0.04 ? v : 0.0, 35.0};
+    return TLDR_OK;
+}
+
+static tldr_status rest_plan(void *ctx, double t, tldr_sim_plan_point *p, tldr_error *err)
+{
+    (void)ctx; (void)t; (void)err;
+    memset(p, 0, sizeof *p);
+    p->support_N = 42.0;
+    p->support = TLDR_SUPPORT_ROLL;
+    return TLDR_OK;
+}
+
+static tldr_status hold_setpoints(void *ctx, double t, tldr_sim_setpoint *sp, tldr_error *err)
+{
+    (void)ctx; (void)t; (void)err;
+    for (int i = 0; i < 10; i++) sp[i] = (tldr_sim_setpoint){0.0, 0.0, 0.0};
+    return TLDR_OK;
+}
+
+static const tldr_sim_verification *run_task(const tldr_consistent_params *p, const tldr_sim_task *task,
+                                             tldr_sim_setpoint_fn fn, tldr_sim_plan_fn plan, tldr_sim **sim,
+                                             const char *what)
+{
+    tldr_sim_settings set;
+    tldr_sim_settings_default(&set);
+    set.settle_s = 0.2;
+    tldr_error err = {TLDR_OK, ""};
+    *sim = NULL;
+    tldr_status st = tldr_sim_create(sim, p, &set, task, &err);
+    if (st == TLDR_OK) st = tldr_sim_run(*sim, fn, NULL, plan, NULL, &err);
+    if (!tap_ok(st == TLDR_OK, "%s: replay runs (%s)", what, err.msg)) return NULL;
+    const tldr_sim_verification *v = tldr_sim_get_verification(*sim);
+    tap_diag("%s: %s", what, v->verdict);
+    return v;
+}
+
+static void more_criteria(void)
+{
+    tldr_sim *sim;
+    /* lift-off: on the Moon a 50 N rod lifts the 42 N robot on a stilt while the plan has it rolling on the ground */
+    tldr_consistent_params moon;
+    tldr_consistent_params_default(&moon);
+    moon.g = 1.62;
+    tldr_sim_task task;
+    memset(&task, 0, sizeof task);
+    task.kind = TLDR_SIM_ROLL;
+    task.t_final_s = 1.5;
+    task.end_at_rest = 1;
+    const tldr_sim_verification *v = run_task(&moon, &task, stilt_setpoints, rest_plan, &sim, "stilt");
+    if (v)
+        tap_ok(!v->verified && strstr(v->verdict, "shell lifts off its planned support") && v->liftoff_count >= 1 &&
+                   v->liftoff_longest_s > 0.5,
+               "stilt: lift-off reported (%d interval(s), longest %.3f s from %.3f s)", v->liftoff_count,
+               v->liftoff_longest_s, v->liftoff_count ? v->liftoff[0].t0_s : NAN);
+    tldr_sim_free(sim);
+
+    /* slip: the sound push on a slippery floor (mu_s = 0.005, mu_t = 0.05 where the plan assumed 0.5 and 0.5) */
+    tldr_consistent_params ice = S.p;
+    ice.mu_s = 0.005;
+    ice.mu_t = 0.05;
+    v = replay(&S, &ice, &sim, "slippery floor");
+    if (v)
+        tap_ok(!v->verified && strstr(v->verdict, "shell slips") && v->slip_distance_m > 0.01 &&
+                   v->friction_use_ground_max > 0.99,
+               "slippery floor: slip of %.1f mm reported, friction use %.3f", 1e3 * v->slip_distance_m,
+               v->friction_use_ground_max);
+    tldr_sim_free(sim);
+
+    /* climb verdicts: resting on the top beyond the edge passes; resting before the step fails */
+    tldr_consistent_params step;
+    tldr_consistent_params_default(&step);
+    step.g = 1.62;
+    step.h = 0.06;
+    step.x_e = 1.0;
+    memset(&task, 0, sizeof task);
+    task.kind = TLDR_SIM_CLIMB;
+    task.t_final_s = 0.5;
+    task.margin_m = 0.05;
+    task.start_free = 1;
+    task.X0_m = 1.1;
+    task.Y0_m = step.r + step.h - 4e-4;
+    v = run_task(&step, &task, hold_setpoints, NULL, &sim, "on the top");
+    if (v) tap_ok(v->verified && v->climbed && v->on_top, "on the top: climbed (x_cm %.3f m, goal %.3f m)", v->x_cm_end_m,
+                  v->x_cm_goal_m);
+    tldr_sim_free(sim);
+    task.start_free = 0; /* on the ground before the step */
+    v = run_task(&step, &task, hold_setpoints, NULL, &sim, "before the step");
+    if (v) tap_ok(!v->verified && !v->climbed && strstr(v->verdict, "climb not completed"),
+                  "before the step: climb not completed (%s)", v->verdict);
+    tldr_sim_free(sim);
+
+    /* sample-and-hold setpoints at 100 Hz: the sound push still verifies, with a restart per sample */
+    tldr_sim_settings set;
+    tldr_sim_settings_default(&set);
+    set.settle_s = 0.5;
+    set.actuator.hold_s = 0.01;
+    synth_task(&S, 0.0, &task);
+    tldr_error err = {TLDR_OK, ""};
+    tldr_status st = tldr_sim_create(&sim, &S.p, &set, &task, &err);
+    if (st == TLDR_OK) st = tldr_sim_run(sim, synth_setpoints, &S, synth_plan, &S, &err);
+    v = st == TLDR_OK ? tldr_sim_get_verification(sim) : NULL;
+    tap_ok(v && v->verified && v->restarts >= (long)(task.t_final_s / 0.01) - 1,
+           "setpoints held at 100 Hz: %s, %ld integrator restarts, %ld steps", v ? v->verdict : err.msg,
+           v ? v->restarts : 0, v ? v->steps : 0);
+    tldr_sim_free(sim);
+}
+
 int main(void)
 {
     /* 1. a sound program: slow touch-down (10 mm/s), 30 N of 50 N, rod speed below 0.1 m/s */
@@ -138,5 +253,6 @@ int main(void)
                "fast touch-down: the verdict reports the contact force peak (%.1f N)", v->touchdown_peak_N);
     }
     tldr_sim_free(sim);
+    more_criteria();
     return tap_done();
 }
