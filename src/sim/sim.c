@@ -485,7 +485,7 @@ tldr_status tldr_sim_run(tldr_sim *sim, tldr_sim_setpoint_fn setpoints, void *se
         int on_output = fabs(k_out * dt_out - t) <= 1e-12;
         if (on_output) k_out++; /* the step ended on an output time: its own state is that row */
         if (on_output || event || t >= sim->t_end)
-            if ((st = record_row(sim, t, yv, event, err)) != TLDR_OK) { cv_free(&o); return st; }
+            if ((st = record_row(sim, t, yv, event || t >= sim->t_end, err)) != TLDR_OK) { cv_free(&o); return st; }
         if (flag == CV_TSTOP_RETURN && hold && t < sim->t_end) {
             /* a new setpoint sample: the right-hand side jumps, so restart the integrator there */
             double qv[3 + TLDR_SIM_MAX_RODS];

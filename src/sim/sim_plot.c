@@ -2,7 +2,7 @@
  *
  * Three stacked panels of the same width share the time axis. Legends sit in a column right of the panels (drawn
  * here, not by the chart, so that every panel keeps the same plot width), and the y labels are short enough to stay
- * inside their own panel's height. */
+ * inside their own panel's height. The shell's forces include flush feet, like the verdict's support. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -108,13 +108,18 @@ static tldr_status panel(const tldr_sim *sim, tldr_svg_canvas *cv, double y0, in
         /* shell on the ground, shell on the step, all rod tips together, and the planned support force */
         double *c = malloc(sizeof(double) * (nr ? nr : 1));
         if (!c) st = tldr_error_set(err, TLDR_ERR_NOMEM, "verify.svg: out of memory");
+        /* a flush foot (rod retracted to less than verify.flush) is part of the shell, as in the verdict's support */
         for (size_t r = 0; r < nr && st == TLDR_OK; r++) {
             const double *row = &sim->rows[r * (size_t)sim->ncols];
             double tips = 0.0;
-            for (int i = 0; i < K; i++)
-                tips += row[sim_col_contact(sim, tldr_plant_tip_ground(i))] + row[sim_col_contact(sim, tldr_plant_tip_step(i))];
             a[r] = row[sim_col_contact(sim, TLDR_PLANT_SHELL_GROUND)];
             b[r] = row[sim_col_contact(sim, TLDR_PLANT_SHELL_STEP)];
+            for (int i = 0; i < K; i++) {
+                const double ng = row[sim_col_contact(sim, tldr_plant_tip_ground(i))];
+                const double ns = row[sim_col_contact(sim, tldr_plant_tip_step(i))];
+                if (row[sim_col_q(sim) + 3 + i] < sim->set.verify.flush_m) { a[r] += ng; b[r] += ns; }
+                else tips += ng + ns;
+            }
             c[r] = tips;
         }
         tldr_svg_style g_s = {.color = "#1f77b4"}, s_s = {.color = "#2ca02c"}, t_s = {.color = "#d62728", .width_px = 1.4};
@@ -129,7 +134,7 @@ static tldr_status panel(const tldr_sim *sim, tldr_svg_canvas *cv, double y0, in
         free(c);
         leg[nl++] = (legend_entry){"#1f77b4", NULL, "shell on ground"};
         if (sim->plant.has_step) leg[nl++] = (legend_entry){"#2ca02c", NULL, "shell on step"};
-        leg[nl++] = (legend_entry){"#d62728", NULL, "rod tips (sum)"};
+        leg[nl++] = (legend_entry){"#d62728", NULL, "extended rod tips"};
         leg[nl++] = (legend_entry){"#000000", "6 4", "planned support"};
     }
     if (st == TLDR_OK) st = tldr_svg_chart_render(ch, cv, 0.0, y0, PLOT_W - LEGEND_W, PANEL_H, err);

@@ -89,6 +89,13 @@ static void check_outputs(tldr_sim *sim)
     if (f) fclose(f);
     head[got] = '\0';
     tap_ok(st == TLDR_OK && strstr(head, "<svg"), "verify.svg written (%s)", err.msg);
+    /* where librsvg's converter is installed (CI), the file must also render */
+    if (system("command -v rsvg-convert >/dev/null 2>&1") == 0)
+        tap_ok(system("rsvg-convert -o test_sim_referee_verify.png test_sim_referee_verify.svg") == 0,
+               "verify.svg renders with rsvg-convert");
+    else
+        tap_diag("rsvg-convert not installed: rendering of verify.svg not checked");
+    remove("test_sim_referee_verify.png");
     if (!getenv("KEEP_SVG")) remove(path);
 }
 
