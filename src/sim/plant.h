@@ -8,7 +8,7 @@
 #ifndef TLDR_SIM_PLANT_H
 #define TLDR_SIM_PLANT_H
 
-#include "sim/sim.h"
+#include "sim/sim_settings.h"
 
 #define TLDR_PLANT_MAX_N (3 + TLDR_SIM_MAX_RODS)
 #define TLDR_PLANT_MAX_CONTACTS (2 + 2 * TLDR_SIM_MAX_RODS)

@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "core/constants.h"
-#include "sim/sim.h"
+#include "sim/sim_settings.h"
 
 /* Gravity used to size the contacts when the robot's is 0 (a weightless robot still needs a stiffness): the Moon's. */
 #define SIM_REFERENCE_GRAVITY 1.62
