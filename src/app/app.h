@@ -12,6 +12,7 @@
 typedef struct tldr_app_solve_options {
     const char *outdir; /* NULL: results/<name> */
     int progress;       /* 1: one line per Ipopt iteration on log */
+    int no_verify;      /* 1: no replay through the plant (--no-verify) */
     FILE *out, *log;
 } tldr_app_solve_options;
 

@@ -4,12 +4,28 @@
 
 #include "export/export.h"
 #include "pipeline/pipeline.h"
+#include "sim/sim.h"
 
-/* Every applicable writer of src/report/writers.c into dir (created if needed). With `exporting` (rod tasks), the
- * firmware setpoint table is built first (a quantisation budget beyond its bounds fails the whole write,
- * TLDR_ERR_INFEASIBLE) and written in its formats. *budget (may be NULL) receives the export's budget. */
+/* What a rod task's results include besides the schedule, and how. */
+typedef struct tldr_app_products {
+    tldr_export_settings exporting; /* the firmware table (built for every rod task: the verification plays it) */
+    int write_export;               /* 1: its files go into the set */
+    int verify;                     /* 1: replay it through the plant (src/sim) and write the verification */
+    tldr_sim_settings simulate;
+} tldr_app_products;
+
+/* What came out of them, for the closing lines. */
+typedef struct tldr_app_outcome {
+    int exported, verified_run;
+    tldr_export_budget budget;
+    tldr_sim_verification verification;
+    double verify_cpu_s;
+} tldr_app_outcome;
+
+/* Every applicable writer of src/report/writers.c into dir as one result set. For rod tasks the firmware table is
+ * built first (a quantisation budget beyond its bounds fails the whole write, TLDR_ERR_INFEASIBLE) and, with
+ * want->verify, replayed through the plant; a failed verdict is a result, not an error. */
 tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_result *res, const char *dir,
-                                   const tldr_export_settings *exporting, tldr_export_budget *budget,
-                                   tldr_error *err);
+                                   const tldr_app_products *want, tldr_app_outcome *outcome, tldr_error *err);
 
 #endif

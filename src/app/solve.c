@@ -63,17 +63,23 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     tldr_pipeline_result res;
     st = tldr_pipeline_run(t, &ps, &res, err);
     if (log && res.findings.warnings[0]) fprintf(log, "tldropt: warning: %s: %s\n", t->info.name, res.findings.warnings);
-    tldr_export_settings exporting;
-    tldr_app_export_settings(&p, &exporting);
-    tldr_export_budget budget;
-    memset(&budget, 0, sizeof budget);
-    const int export_on = t->has_rods && p.export_.enabled;
-    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, export_on ? &exporting : NULL, &budget, err);
+    tldr_app_products want;
+    memset(&want, 0, sizeof want);
+    tldr_app_export_settings(&p, &want.exporting);
+    want.write_export = p.export_.enabled;
+    want.verify = !(opt && opt->no_verify);
+    tldr_sim_settings_default(&want.simulate);
+    tldr_app_outcome outcome;
+    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &want, &outcome, err);
     if (st == TLDR_OK) {
         if (log && res.record.last.outcome == TLDR_SOLVED_ACCEPTABLE)
             fprintf(log, "tldropt: warning: %s: converged only to the acceptable tolerance\n", t->info.name);
-        print_outcome(opt ? opt->out : NULL, t, &res, dir, export_on);
-        if (opt && opt->out && export_on) tldr_export_budget_print(&budget, opt->out, "export: ");
+        FILE *out = opt ? opt->out : NULL;
+        print_outcome(out, t, &res, dir, outcome.exported);
+        if (out && outcome.exported) tldr_export_budget_print(&outcome.budget, out, "export: ");
+        if (out && outcome.verified_run)
+            fprintf(out, "verification (replay through the plant, %.2f s CPU): %s\n", outcome.verify_cpu_s,
+                    outcome.verification.verdict);
     } else if (err && (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
         const size_t n = strlen(err->msg);
         snprintf(err->msg + n, sizeof err->msg - n, " (%s: nothing written)", t->info.name);

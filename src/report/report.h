@@ -10,6 +10,7 @@
 #include "export/export.h"
 #include "pipeline/pipeline.h"
 #include "schedule/schedule.h"
+#include "sim/sim.h"
 
 /* What the writers see. */
 typedef struct tldr_report {
@@ -17,6 +18,7 @@ typedef struct tldr_report {
     const tldr_pipeline_result *result; /* solved */
     tldr_schedule *schedule;             /* of result->final */
     const tldr_export_table *exported;  /* the firmware setpoint table, or NULL (not exported) */
+    const tldr_sim *sim;                /* the verification's replay, or NULL (not verified) */
     unsigned export_formats;            /* TLDR_EXPORT_FORMAT_* bits to write */
 } tldr_report;
 
@@ -53,5 +55,9 @@ void tldr_report_header_file_name(const tldr_report *r, char *buf, size_t n);
 tldr_status tldr_write_setpoints_header(const tldr_report *r, FILE *f, tldr_error *err);
 tldr_status tldr_write_setpoints_csv(const tldr_report *r, FILE *f, tldr_error *err);
 tldr_status tldr_write_setpoints_json(const tldr_report *r, FILE *f, tldr_error *err);
+/* the verification (sim_files.c): simulation.csv, verify.svg */
+int tldr_report_verified(const tldr_report *r);
+tldr_status tldr_write_simulation_csv(const tldr_report *r, FILE *f, tldr_error *err);
+tldr_status tldr_write_verify_svg(const tldr_report *r, FILE *f, tldr_error *err);
 
 #endif

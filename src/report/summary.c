@@ -205,6 +205,10 @@ tldr_status tldr_write_summary_json(const tldr_report *r, FILE *f, tldr_error *e
     }
     if (t->has_rods) write_rods(f, r, err);
     write_margins(f, r->result->final.ocp, sol);
+    if (r->sim) { /* the replay through the plant (docs/simulation.md) */
+        fputs(",\n  ", f);
+        tldr_sim_write_verification_json(r->sim, f, err);
+    }
     if (r->exported) { /* the firmware table's quantisation budget (docs/export-format.md) */
         key(f, "export");
         tldr_export_budget_write_json(tldr_export_table_budget(r->exported), f, 2);

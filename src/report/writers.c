@@ -19,6 +19,8 @@ static const tldr_writer writers[] = {
     {NULL, tldr_report_exports_header, tldr_write_setpoints_header, tldr_report_header_file_name},
     {"setpoints.csv", tldr_report_exports_csv, tldr_write_setpoints_csv, NULL},
     {"setpoints.json", tldr_report_exports_json, tldr_write_setpoints_json, NULL},
+    {"simulation.csv", tldr_report_verified, tldr_write_simulation_csv, NULL},
+    {"verify.svg", tldr_report_verified, tldr_write_verify_svg, NULL},
 };
 
 const tldr_writer *tldr_report_writers(int *count)

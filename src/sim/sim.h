@@ -156,5 +156,7 @@ tldr_status tldr_sim_write_csv(const tldr_sim *sim, FILE *f, tldr_error *err);
 tldr_status tldr_sim_write_verification_json(const tldr_sim *sim, FILE *f, tldr_error *err);
 /* verify.svg: planned vs simulated roll angle, rod extensions and contact forces. title may be NULL. */
 tldr_status tldr_sim_plot(const tldr_sim *sim, const char *path, const char *title, tldr_error *err);
+/* The same into an open stream. */
+tldr_status tldr_sim_plot_write(const tldr_sim *sim, FILE *f, const char *title, tldr_error *err);
 
 #endif

@@ -164,9 +164,10 @@ static int heading_lines(const char *title, const char *verdict, char lines[][16
     return nl;
 }
 
-tldr_status tldr_sim_plot(const tldr_sim *sim, const char *path, const char *title, tldr_error *err)
+/* verify.svg into a stream (out) or a file (path). */
+static tldr_status plot(const tldr_sim *sim, FILE *out, const char *path, const char *title, tldr_error *err)
 {
-    if (!sim || !path) return tldr_error_set(err, TLDR_ERR_INVALID, "verify.svg: NULL argument");
+    if (!sim || (!path && !out)) return tldr_error_set(err, TLDR_ERR_INVALID, "verify.svg: NULL argument");
     if (!sim->ran || sim->nrows == 0) return tldr_error_set(err, TLDR_ERR_INVALID, "verify.svg: no run yet");
     const size_t nr = sim->nrows;
     char lines[5][160];
@@ -184,10 +185,20 @@ tldr_status tldr_sim_plot(const tldr_sim *sim, const char *path, const char *tit
                            err);
     }
     for (int k = 0; k < 3 && st == TLDR_OK; k++) st = panel(sim, cv, head_h + k * PANEL_H, k, t, a, b, err);
-    if (st == TLDR_OK) st = tldr_svg_canvas_save(cv, path, err);
+    if (st == TLDR_OK) st = out ? tldr_svg_canvas_write(cv, out, err) : tldr_svg_canvas_save(cv, path, err);
     tldr_svg_canvas_free(cv);
     free(t);
     free(a);
     free(b);
     return st;
+}
+
+tldr_status tldr_sim_plot(const tldr_sim *sim, const char *path, const char *title, tldr_error *err)
+{
+    return plot(sim, NULL, path, title, err);
+}
+
+tldr_status tldr_sim_plot_write(const tldr_sim *sim, FILE *f, const char *title, tldr_error *err)
+{
+    return plot(sim, f, NULL, title, err);
 }

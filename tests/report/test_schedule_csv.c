@@ -59,7 +59,7 @@ int main(void)
     if (x && st == TLDR_OK) st = tldr_ocp_extract(res.final.ocp, x, &res.final.solution, &err);
     free(x);
     res.solved = st == TLDR_OK;
-    tldr_report r = {task, &res, NULL, NULL, 0};
+    tldr_report r = {.task = task, .result = &res};
     if (st == TLDR_OK) st = tldr_schedule_create(&r.schedule, res.final.ocp, &res.final.solution, &err);
     FILE *f = tmpfile();
     if (st == TLDR_OK && f) st = tldr_write_schedule_csv(&r, f, &err);
