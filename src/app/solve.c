@@ -68,7 +68,7 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     tldr_app_export_settings(&p, &want.exporting);
     want.write_export = p.export_.enabled;
     want.verify = !(opt && opt->no_verify);
-    tldr_sim_settings_default(&want.simulate);
+    if (st == TLDR_OK) st = tldr_app_sim_settings(&p, &want.simulate, NULL, err);
     tldr_app_outcome outcome;
     if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &want, &outcome, err);
     if (st == TLDR_OK) {
@@ -93,6 +93,8 @@ tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
 {
     tldr_problem p;
     tldr_status st = tldr_problem_load(path, &p, err);
+    tldr_sim_settings sim;
+    if (st == TLDR_OK) st = tldr_app_sim_settings(&p, &sim, NULL, err); /* simulate: keys are src/sim's to check */
     if (st == TLDR_OK && out) tldr_problem_print(out, &p);
     return st;
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "export/export.h"
+#include "sim/spread.h"
 #include "schedule/solution_csv.h"
 
 void tldr_app_export_settings(const tldr_problem *p, tldr_export_settings *es)
@@ -17,6 +18,26 @@ void tldr_app_export_settings(const tldr_problem *p, tldr_export_settings *es)
     es->velocity_bound_mps = p->export_.velocity_bound_mps;
     es->force_bound_N = p->export_.force_bound_N;
     es->check_points = p->export_.check_points;
+}
+
+tldr_status tldr_app_sim_settings(const tldr_problem *p, tldr_sim_settings *s, tldr_sim_spread_settings *spread,
+                                  tldr_error *err)
+{
+    tldr_sim_settings_default(s);
+    tldr_sim_spread_settings local;
+    if (!spread) spread = &local;
+    tldr_sim_spread_settings_default(spread);
+    for (int i = 0; i < p->simulate.n; i++) {
+        const tldr_problem_option *o = &p->simulate.item[i];
+        const int is_spread = strncmp(o->key, "spread.", 7) == 0;
+        tldr_status st = is_spread ? tldr_sim_spread_settings_set(spread, o->key + 7, o->value, err)
+                                   : tldr_sim_settings_set(s, o->key, o->value, err);
+        if (st != TLDR_OK) {
+            const tldr_src_loc at = strstr(err->msg, "unknown") ? o->key_loc : o->value_loc;
+            return tldr_error_prefix(err, "%s:%d:%d: ", p->source_path, at.line, at.col);
+        }
+    }
+    return TLDR_OK;
 }
 
 void tldr_stored_free(tldr_stored *s)

@@ -23,4 +23,11 @@ void tldr_stored_free(tldr_stored *s);
 struct tldr_export_settings;
 void tldr_app_export_settings(const tldr_problem *p, struct tldr_export_settings *es);
 
+/* The verification's settings: the defaults with the problem's simulate: keys applied (spread.* to the spread), each
+ * checked by src/sim; a refused key gives "FILE:LINE:COL: message" (TLDR_ERR_INPUT). spread may be NULL. */
+struct tldr_sim_settings;
+struct tldr_sim_spread_settings;
+tldr_status tldr_app_sim_settings(const tldr_problem *p, struct tldr_sim_settings *s,
+                                  struct tldr_sim_spread_settings *spread, tldr_error *err);
+
 #endif

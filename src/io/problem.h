@@ -57,6 +57,21 @@ typedef struct tldr_src_loc {
     int line, col;
 } tldr_src_loc;
 
+/* A section whose keys a later layer interprets (simulate: is the verification plant's, src/sim): kept as flat
+ * "a.b" key paths with their scalar text and position, so that layer can check them and the message can point at
+ * FILE:LINE:COL. */
+#define TLDR_MAX_OPTIONS 96
+typedef struct tldr_problem_option {
+    char key[64];    /* "contact.penetration" (relative to the section) */
+    char value[64];  /* the scalar as written: "5e-4", "auto", "true" */
+    tldr_src_loc key_loc, value_loc;
+} tldr_problem_option;
+
+typedef struct tldr_problem_options {
+    int n;
+    tldr_problem_option item[TLDR_MAX_OPTIONS];
+} tldr_problem_options;
+
 typedef struct tldr_problem {
     char source_path[4096]; /* the file it came from ("<string>" for parsed text) */
     char name[128];         /* results/<name>/; [A-Za-z0-9._-], default: file basename without extension */
@@ -125,7 +140,13 @@ typedef struct tldr_problem {
         double touchdown_speed_mps; /* limits.touchdown_speed >= 0: fastest approach of a rod tip to the ground when it
                                        touches down [m/s]; default 0.02 */
         double touchdown_time_s;   /* limits.touchdown_time > 0: the approach slows as gap / touchdown_time before
-                                      touch-down [s]; default 0.02 */
+                                      touch-down [s]; default 0.1 */
+        double force_margin;       /* limits.force_margin in [0, 1): the plan's actuator forces stay within
+                                      (1 - margin) max_force, the rest is the actuators' headroom for tracking; 0.1 */
+        double speed_margin;       /* limits.speed_margin in [0, 1): the plan's rod speeds within (1 - margin)
+                                      max_speed; default 0.1 */
+        double rest_preload;       /* limits.rest_preload: a roll that ends at rest ends wedged, a rod tip pressing on
+                                      the ground in front and one behind, each side with this share of M g; 0.05 */
         tldr_src_loc margin_loc;   /* the last margin key given (0,0: none) */
     } limits;
 
@@ -152,6 +173,9 @@ typedef struct tldr_problem {
         tldr_src_loc sequencing_loc, warm_start_loc, schedule_loc; /* values' positions (0,0 for defaults) */
         tldr_src_loc schedule_item_loc[TLDR_MAX_SCHEDULE];
     } contact;
+
+    /* simulate: settings of the verification replay (docs/simulation.md); checked by src/sim through the app */
+    tldr_problem_options simulate;
 
     /* export: the firmware setpoint tables that solve writes beside the schedule (docs/export-format.md); rods only */
     struct {

@@ -71,7 +71,10 @@ void tldr_problem_defaults(tldr_problem *p)
     p->limits.min_edge_force = 0.1;
     p->limits.friction_margin = 0.1;
     p->limits.touchdown_speed_mps = 0.02;
-    p->limits.touchdown_time_s = 0.02;
+    p->limits.touchdown_time_s = 0.1;
+    p->limits.force_margin = 0.1;
+    p->limits.speed_margin = 0.1;
+    p->limits.rest_preload = 0.05;
     tldr_problem_export_defaults(p);
     p->objective = TLDR_OBJ_MIN_TIME;
     p->horizon_s = TLDR_DEFAULT_HORIZON_S;
@@ -250,7 +253,8 @@ static tldr_status load_task(const pv_ctx *c, const yt_node *key, const yt_node 
 static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
     static const char *const keys[] = {"max_force", "min_shell_force", "min_edge_force", "friction_margin",
-                                       "touchdown_speed", "touchdown_time"};
+                                       "touchdown_speed", "touchdown_time", "force_margin", "speed_margin",
+                                       "rest_preload"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "limits", keys, COUNT(keys)));
@@ -267,7 +271,10 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
         case 2: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.min_edge_force)); break;
         case 3: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.friction_margin)); break;
         case 4: TRY(pv_ranged(c, kn, v, path, &range_touchdown_speed, &p->limits.touchdown_speed_mps)); break;
-        default: TRY(pv_ranged(c, kn, v, path, &range_touchdown_time, &p->limits.touchdown_time_s)); break;
+        case 5: TRY(pv_ranged(c, kn, v, path, &range_touchdown_time, &p->limits.touchdown_time_s)); break;
+        case 6: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.force_margin)); break;
+        case 7: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.speed_margin)); break;
+        default: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload)); break;
         }
         if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
@@ -444,12 +451,12 @@ static tldr_status check_scheduled_keys(const pv_ctx *c, const tldr_problem *p)
 
 enum top_key {
     K_NAME, K_ROBOT, K_WORLD, K_TASK, K_MODEL, K_LIMITS, K_OBJECTIVE, K_HORIZON, K_TRANSCRIPTION, K_SOLVER,
-    K_REGULARIZATION, K_CONTACT, K_JERK_REGULARIZATION, K_EXPORT
+    K_REGULARIZATION, K_CONTACT, K_JERK_REGULARIZATION, K_EXPORT, K_SIMULATE
 };
 
 static const char *const top_keys[] = {"name",   "robot",     "world",   "task",          "model",  "limits",
                                        "objective", "horizon", "transcription", "solver", "regularization",
-                                       "contact", "jerk_regularization", "export"};
+                                       "contact", "jerk_regularization", "export", "simulate"};
 
 static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, const yt_node *v, const char *path,
                                  tldr_problem *p)
@@ -479,6 +486,7 @@ static tldr_status load_top_pair(const pv_ctx *c, size_t k, const yt_node *kn, c
     case K_CONTACT: return load_contact(c, kn, v, p);
     case K_JERK_REGULARIZATION: return pv_ranged(c, kn, v, path, &range_weight, &p->jerk_regularization);
     case K_EXPORT: return tldr_problem_load_export(c, kn, v, p);
+    case K_SIMULATE: return tldr_problem_load_options(c, kn, v, "simulate", &p->simulate);
     }
     return TLDR_OK;
 }
@@ -560,13 +568,16 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
             return pv_fail(c, seen[K_TASK]->line, seen[K_TASK]->col, "task climb needs rods (model consistent)");
         if (!seen[K_LIMITS]) return pv_fail(c, doc_line, doc_col, "missing required section limits (max_force)");
         if (!p->limits.max_force_loc.line) return missing(c, seen[K_LIMITS], "limits.max_force", "actuator force bound in N");
-        if (seen[K_EXPORT])
-            return pv_fail(c, seen[K_EXPORT]->line, seen[K_EXPORT]->col,
-                           "export: the firmware tables are rod setpoints; the ideal pusher has no rods");
+        if (seen[K_EXPORT] || seen[K_SIMULATE]) {
+            const yt_node *at = seen[K_EXPORT] ? seen[K_EXPORT] : seen[K_SIMULATE];
+            return pv_fail(c, at->line, at->col, "%s: the firmware tables and their verification are for rods; the "
+                           "ideal pusher has none", seen[K_EXPORT] ? "export" : "simulate");
+        }
         if (p->limits.margin_loc.line)
             return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
                            "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "
-                           "touchdown_time) are for rod models; the ideal pusher has only limits.max_force");
+                           "touchdown_time, force_margin, speed_margin, rest_preload) are for rod models; the ideal pusher has only "
+                           "limits.max_force");
     }
 
     if (p->objective == TLDR_OBJ_MIN_WORK && p->model != TLDR_MODEL_CONSISTENT) {

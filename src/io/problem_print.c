@@ -53,6 +53,25 @@ static void entry(FILE *out, int indent, int disabled, const char *key, const ch
     fputc('\n', out);
 }
 
+/* A section of options (problem.h) as nested YAML: "contact.penetration" under "contact:". */
+static void print_options(FILE *out, const char *section, const tldr_problem_options *o, const char *comment)
+{
+    if (!o->n) return;
+    int n = fprintf(out, "%s:", section);
+    fprintf(out, "%*s# %s\n", n < COMMENT_COLUMN - 1 ? COMMENT_COLUMN - 1 - n : 1, "", comment);
+    char group[64] = "";
+    for (int i = 0; i < o->n; i++) {
+        const char *dot = strchr(o->item[i].key, '.');
+        if (dot && (strncmp(group, o->item[i].key, (size_t)(dot - o->item[i].key)) != 0 ||
+                    group[dot - o->item[i].key] != '\0')) {
+            snprintf(group, sizeof group, "%.*s", (int)(dot - o->item[i].key), o->item[i].key);
+            fprintf(out, "  %s:\n", group);
+        }
+        if (!dot) group[0] = '\0';
+        entry(out, dot ? 4 : 2, 0, dot ? dot + 1 : o->item[i].key, o->item[i].value, NULL);
+    }
+}
+
 static void number_entry(FILE *out, int indent, int disabled, const char *key, double x, const char *comment)
 {
     char buf[64];
@@ -168,6 +187,9 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         number_entry(out, 2, 0, "friction_margin", p->limits.friction_margin, "friction use <= 1 - margin (shell, edge)");
         number_entry(out, 2, 0, "touchdown_speed", p->limits.touchdown_speed_mps, "m/s, fastest tip touch-down");
         number_entry(out, 2, 0, "touchdown_time", p->limits.touchdown_time_s, "s, tip approach <= gap / time + speed");
+        number_entry(out, 2, 0, "force_margin", p->limits.force_margin, "plan forces <= (1 - margin) max_force");
+        number_entry(out, 2, 0, "speed_margin", p->limits.speed_margin, "plan rod speeds <= (1 - margin) max_speed");
+        number_entry(out, 2, 0, "rest_preload", p->limits.rest_preload, "share of M g each side holds at a rest");
     }
 
     entry(out, 0, 0, "objective", tldr_objective_kind_name(p->objective), NULL);
@@ -203,6 +225,7 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         number_entry(out, 2, 0, "velocity_bound", p->export_.velocity_bound_mps, "m/s");
         number_entry(out, 2, 0, "force_bound", p->export_.force_bound_N, "N");
         int_entry(out, 2, "check_points", p->export_.check_points, "comparison times per knot interval");
+        print_options(out, "simulate", &p->simulate, "the verification replay (docs/simulation.md); defaults not shown");
     }
 
     fputs("transcription:\n", out);

@@ -36,7 +36,7 @@ static const pv_range range_tol = {1e-14, 1.0, NULL};               /* Ipopt's t
 static const pv_range range_cpu_time = {1e-3, 1e6, "s"};            /* Ipopt's max_cpu_time (its default is 1e6) */
 
 static const pv_range range_load_fraction = {0.0, 0.9, NULL};     /* share of the robot's weight M g */
-static const pv_range range_friction_margin = {0.0, 0.9, NULL};   /* friction use <= 1 - margin */
+static const pv_range range_friction_margin = {0.0, 0.9, NULL};   /* friction, force, speed use <= 1 - margin */
 static const pv_range range_touchdown_speed = {0.0, 10.0, "m/s"};
 static const pv_range range_touchdown_time = {1e-4, 10.0, "s"};
 

@@ -7,6 +7,7 @@ model_sources = files(
   'product_outputs.c',
   'step_clearance.c',
   'tip_approach.c',
+  'linear_outputs.c',
   'clock_state.c',
   'geometry.c',
   'paper.c',

@@ -6,6 +6,7 @@ sim_sources = files(
   'sim.c',
   'sim_init.c',
   'sim_settings.c',
+  'sim_keys.c',
   'sim_output.c',
   'sim_plot.c',
   'verify.c',

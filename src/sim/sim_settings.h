@@ -85,6 +85,13 @@ void tldr_sim_settings_default(tldr_sim_settings *s);
 /* Checks every field (the message names the key, its value and the allowed range). */
 tldr_status tldr_sim_settings_check(const tldr_sim_settings *s, tldr_error *err);
 
+/* Sets one field by its key of the problem file's simulate: block ("contact.penetration", "verify.angle_tol", ...;
+ * docs/simulation.md) from its text ("5e-4", "auto", "true"), then checks the settings. TLDR_ERR_INPUT with a
+ * message naming simulate.<key> for an unknown key, a value of the wrong kind or out of range. */
+tldr_status tldr_sim_settings_set(tldr_sim_settings *s, const char *key, const char *value, tldr_error *err);
+/* The k-th accepted key (NULL past the last). */
+const char *tldr_sim_settings_key(int k);
+
 /* The settings with every "0 = auto" field replaced by its value for this robot (what a run uses). */
 tldr_status tldr_sim_settings_resolve(const tldr_sim_settings *s, const tldr_consistent_params *robot,
                                       tldr_sim_settings *out, tldr_error *err);

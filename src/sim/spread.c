@@ -11,6 +11,41 @@
 
 #include "core/json.h"
 
+tldr_status tldr_sim_spread_settings_set(tldr_sim_spread_settings *s, const char *key, const char *value,
+                                         tldr_error *err)
+{
+    static const char *const fractions[] = {"friction", "mass", "force", "stiffness"};
+    double *fields[] = {&s->friction, &s->mass, &s->force, &s->stiffness};
+    char *end = NULL;
+    errno = 0;
+    const double v = strtod(value, &end);
+    const int number = end != value && !*end && !errno && isfinite(v);
+    for (int k = 0; k < 4; k++)
+        if (strcmp(key, fractions[k]) == 0) {
+            if (!number || v < 0 || v >= 1)
+                return tldr_error_set(err, TLDR_ERR_INPUT, "spread %s must be a fraction in [0, 1) (got %s)", key, value);
+            *fields[k] = v;
+            return TLDR_OK;
+        }
+    const int integer = number && v == floor(v);
+    if (strcmp(key, "samples") == 0 || strcmp(key, "jobs") == 0) {
+        const double hi = key[0] == 's' ? 1e7 : 64;
+        if (!integer || v < 1 || v > hi)
+            return tldr_error_set(err, TLDR_ERR_INPUT, "spread %s must be an integer in 1 .. %.0f (got %s)", key, hi, value);
+        if (key[0] == 's') s->samples = (int)v;
+        else s->jobs = (int)v;
+        return TLDR_OK;
+    }
+    if (strcmp(key, "seed") == 0) {
+        if (!integer || v < 0 || v > 9007199254740992.0)
+            return tldr_error_set(err, TLDR_ERR_INPUT, "spread seed must be an integer >= 0 (got %s)", value);
+        s->seed = (uint64_t)v;
+        return TLDR_OK;
+    }
+    return tldr_error_set(err, TLDR_ERR_INPUT, "unknown spread key %s; accepted: friction, mass, force, stiffness, "
+                          "samples, seed, jobs", key);
+}
+
 void tldr_sim_spread_settings_default(tldr_sim_spread_settings *s)
 {
     memset(s, 0, sizeof *s);

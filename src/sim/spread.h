@@ -27,6 +27,12 @@ typedef struct tldr_sim_spread_settings {
 /* friction 0.2, mass 0.05, force 0, stiffness 0, 100 samples, seed 1, 1 job. */
 void tldr_sim_spread_settings_default(tldr_sim_spread_settings *s);
 
+/* Sets one field by its key ("friction", "mass", "force", "stiffness", "samples", "seed", "jobs"; the problem file's
+ * simulate.spread.<key>, the CLI's --spread name=value) from its text. TLDR_ERR_INPUT naming the key when unknown or
+ * out of range. */
+tldr_status tldr_sim_spread_settings_set(tldr_sim_spread_settings *s, const char *key, const char *value,
+                                         tldr_error *err);
+
 typedef struct tldr_sim_spread_sample {
     int index;
     double f_mu_s, f_mu_t, f_mu_E, f_mass, f_force, f_stiffness; /* the factors applied */

@@ -27,42 +27,19 @@
 
 #include "core/constants.h"
 #include "model/consistent_impact.h"
+#include "model/consistent_statics.h"
 #include "task/rod_phase.h"
 
-
-/* Smallest static actuator force that starts the pivot from rest, over the rods that reach the lower ground at
- * onset; *best_rod = -1 when none reaches. */
-static double onset_force(const tldr_consistent_params *cp, double theta_e, int *best_rod, double *best_zeta)
-{
-    const double phi0 = tldr_consistent_edge_phi0(cp), r = cp->r, h = cp->h;
-    const double yc = h + r * cos(phi0); /* centre height at onset (= r) */
-    const double m_tot = cp->M + cp->K * cp->m_r;
-    double best = INFINITY;
-    *best_rod = -1;
-    *best_zeta = NAN;
-    for (int i = 0; i < cp->K; i++) {
-        double zeta = remainder(theta_e + cp->phase + 2 * TLDR_PI * i / cp->K, 2 * TLDR_PI);
-        if (!(zeta > 0 && zeta < TLDR_PI / 2)) continue;   /* only rods behind and below the centre push forward */
-        double l = yc / cos(zeta) - r;
-        if (l < 0 || l > cp->l_max) continue;          /* cannot reach the ground */
-        double arm = r * sin(phi0) + yc * tan(zeta) - cp->mu_t * h;
-        if (arm <= 0) continue;
-        double lam = m_tot * cp->g * r * sin(phi0) / arm, F = lam * (cos(zeta) + cp->mu_t * sin(zeta));
-        if (F < best) { best = F; *best_rod = i; *best_zeta = zeta; }
-    }
-    return best;
-}
 
 /* Failure hint: a climb from rest at the edge that did not converge is usually short of force at pivot onset. */
 static void climb_hint(const tldr_task *t, tldr_error *err)
 {
     if (t->nphases != 1) return; /* rolling to the edge, the rods can be placed on the way */
-    int rod;
-    double zeta, F = onset_force(&t->rods, tldr_consistent_edge_theta(&t->rods), &rod, &zeta);
-    if (rod < 0) return;
+    const tldr_climb_push q = tldr_climb_static_push(&t->rods, tldr_consistent_edge_phi0(&t->rods));
+    if (q.rod < 0) return;
     tldr_error_prefix(err, "(climb: the static force to start the pivot from rest is %.1f N with rod %d, "
                            "max_force %.1f N; tip friction %.2f pushes the sphere along the edge) ",
-                      F, rod, t->rods.F_max, t->rods.mu_t);
+                      q.force_N, q.rod, t->rods.F_max, t->rods.mu_t);
 }
 
 /* Rod tips over the step top are not contacts of the model (its gaps are to the lower ground): a schedule that puts
@@ -114,20 +91,22 @@ static tldr_status presolve_checks(const tldr_problem *p, const tldr_consistent_
                               "(the last push comes from a centre at height radius + step_height)",
                               p->source_path, cp->l_max, cp->h);
     if (p->task.step_distance_m > 0) return TLDR_OK; /* rods can be placed while rolling to the edge */
-    int rod;
-    double zeta, F = onset_force(cp, theta_e, &rod, &zeta);
+    (void)theta_e;
+    const tldr_climb_push q = tldr_climb_static_push(cp, tldr_consistent_edge_phi0(cp));
+    const double F_plan = (1.0 - p->limits.force_margin) * cp->F_max, F = q.force_N, zeta = q.zeta_rad;
+    const int rod = q.rod;
     if (rod < 0)
         return tldr_error_set(err, TLDR_ERR_INFEASIBLE,
                               "%s: climb impossible from rest at the edge: no rod reaches the ground behind the sphere "
                               "at pivot onset (stroke %g m, %d rods, phase %g rad)",
                               p->source_path, cp->l_max, cp->K, cp->phase);
-    if (F > cp->F_max)
+    if (F > F_plan)
         return tldr_error_set(err, TLDR_ERR_INFEASIBLE,
                               "%s:%d:%d: climb impossible from rest at the edge: starting the pivot needs at least %.1f N "
                               "(rod %d at zeta = %.3f rad, step %.3g m, gravity %.3g m/s^2, tip friction %.2f), but "
-                              "robot.rods.max_force is %.1f N",
+                              "robot.rods.max_force is %.1f N (%.1f N for the plan after limits.force_margin %.2g)",
                               p->source_path, p->robot.rods.max_force_loc.line, p->robot.rods.max_force_loc.col, F,
-                              rod, zeta, cp->h, cp->g, cp->mu_t, cp->F_max);
+                              rod, zeta, cp->h, cp->g, cp->mu_t, cp->F_max, F_plan, p->limits.force_margin);
     return TLDR_OK;
 }
 

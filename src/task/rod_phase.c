@@ -3,10 +3,13 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "core/constants.h"
 #include "model/consistent_implicit.h"
 #include "model/product_outputs.h"
+#include "model/linear_outputs.h"
 #include "model/step_clearance.h"
 #include "model/tip_approach.h"
 
@@ -95,12 +98,15 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
     tldr_status st = TLDR_OK;
     ph->x_scale[0] = 1.0;
     ph->x_scale[1] = 1.0;
+    /* the actuators' headroom: the plan leaves limits.force_margin of the force and speed_margin of the speed to
+     * the rods' tracking loops */
+    const double v_plan = (1.0 - p->limits.speed_margin) * cp->v_max, F_plan = (1.0 - p->limits.force_margin) * cp->F_max;
     for (int i = 0; i < K; i++) {
         int il = tldr_consistent_ix_l(K, i), iv = tldr_consistent_ix_ldot(K, i);
         ph->x_lo[il] = 0.0;
         ph->x_hi[il] = cp->l_max;
-        ph->x_lo[iv] = -cp->v_max;
-        ph->x_hi[iv] = cp->v_max;
+        ph->x_lo[iv] = -v_plan;
+        ph->x_hi[iv] = v_plan;
     }
     /* controls: ldd_i, lambda_i, T_i, then the acceleration theta_ddot */
     const double lam_max = 10.0 * Mg; /* far above any useful push; keeps the NLP bounded */
@@ -128,8 +134,8 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         int tc = tldr_task_out(m, "tip_cone_m_%d", i), lv = tldr_task_out(m, "lam_vt_%d", i);
         ph->c_lo[g] = 0.0;
         ph->c_scale[g] = r;
-        ph->c_lo[F] = -cp->F_max;
-        ph->c_hi[F] = cp->F_max;
+        ph->c_lo[F] = -F_plan;
+        ph->c_hi[F] = F_plan;
         if (lever) continue;
         ph->c_lo[tc] = ph->c_hi[tc] = 0.0; /* T_i = mu_t lambda_i */
         ph->c_scale[tc] = Mg;
@@ -176,4 +182,42 @@ void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params
     ph->c_lo[cm] = ph->c_lo[cpi] = 0.0;
     ph->c_lo[ns] = p->limits.min_shell_force * Mg;
     ph->c_scale[ns] = ph->c_scale[cm] = ph->c_scale[cpi] = Mg;
+}
+
+tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp, double theta, const tldr_model **top,
+                                 int *sides, tldr_error *err)
+{
+    *sides = 0;
+    const tldr_model *in = *top;
+    const int nz = tldr_model_nz(in), K = cp->K;
+    const double zmax = acos(cp->r / (cp->r + cp->l_max));
+    double *a = calloc(2 * (size_t)nz, sizeof(double));
+    if (!a) return tldr_error_set(err, TLDR_ERR_NOMEM, "rest stance: out of memory");
+    for (int i = 0; i < K; i++) {
+        const double zeta = remainder(theta + cp->phase + TLDR_TWO_PI * i / K, TLDR_TWO_PI);
+        const int side = zeta > -zmax && zeta < 0 ? 0 : zeta > 0 && zeta < zmax ? 1 : -1;
+        if (side < 0) continue;
+        a[(size_t)side * nz + in->nx + tldr_consistent_iu_lambda(K, i)] = 1.0;
+        *sides |= 1 << side;
+    }
+    const tldr_linear_output defs[2] = {{"stance_front", "N", a}, {"stance_back", "N", a + nz}};
+    tldr_model made;
+    tldr_status st = tldr_linear_outputs_create(&made, in, defs, 2, err);
+    free(a);
+    if (st != TLDR_OK) return st;
+    *top = tldr_task_keep(t, &made, err);
+    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+}
+
+void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
+                                 const tldr_model *m, int sides)
+{
+    const double Mg = cp->M * cp->g;
+    const char *names[2] = {"stance_front", "stance_back"};
+    for (int k = 0; k < 2; k++) {
+        const int o = tldr_model_find(m, TLDR_VAR_OUTPUT, names[k]);
+        if (o < 0 || !(sides & (1 << k))) continue; /* no rod reaches the ground on that side */
+        ph->cf_lo[o] = p->limits.rest_preload * Mg;
+        ph->c_scale[o] = Mg;
+    }
 }

@@ -31,6 +31,17 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
 void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
                              const tldr_model *m);
 
+/* A roll's end at rest, held: at the final point a rod tip in front of the contact point and one behind it press
+ * on the ground, each side with at least limits.rest_preload M g (the sum of lambda_i over the rods that can reach
+ * the ground there at the target angle, outputs "stance_front" and "stance_back"), so the robot is wedged and stays
+ * where it stopped. Wraps *top (kept by the task) with those outputs; call before the phase is added, then
+ * tldr_rod_rest_stance_bounds on it. *sides: bit 0 front, bit 1 back, set where a rod reaches (a side without one is
+ * left free). */
+tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp, double theta, const tldr_model **top,
+                                 int *sides, tldr_error *err);
+void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
+                                 const tldr_model *m, int sides);
+
 /* Post-solve hook of rod tasks: the energy balance of the schedule, sampled through the interpolant at 20 points per
  * interval (findings group "energy", all in J): delta_E (kinetic + potential, end minus start), actuator_work
  * (integral of sum F_i ldot_i), tip_friction_work (sum T_i vt_i), tip_normal_work (sum lambda_i vn_i: 0 for a tip that

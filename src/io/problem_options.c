@@ -1,0 +1,54 @@
+/* Sections kept as options for a later layer (problem.h tldr_problem_options): simulate:. The loader checks the shape
+ * (mappings of plain scalars, at most two levels, no duplicates); the keys and values are the interpreting layer's
+ * to check, with these positions for the messages. */
+#include <stdio.h>
+#include <string.h>
+
+#include "io/problem_sections.h"
+
+static tldr_status collect(const pv_ctx *c, const yt_node *map, const char *section, const char *prefix, int depth,
+                           tldr_problem_options *out)
+{
+    for (size_t i = 0; i < map->n / 2; i++) {
+        const yt_node *k = map->items[2 * i], *v = map->items[2 * i + 1];
+        char path[96];
+        if (k->kind != YT_SCALAR || !k->plain || k->len == 0 || strlen(k->text) != k->len)
+            return pv_fail(c, k->line, k->col, "%s%s: keys must be plain words", section, prefix);
+        snprintf(path, sizeof path, "%s%s%s", prefix, prefix[0] ? "." : "", k->text);
+        for (int j = 0; j < out->n; j++)
+            if (strcmp(out->item[j].key, path) == 0)
+                return pv_fail(c, k->line, k->col, "duplicate key %s.%s (first given at %d:%d)", section, path,
+                               out->item[j].key_loc.line, out->item[j].key_loc.col);
+        if (v->kind == YT_MAPPING) {
+            if (depth >= 2) return pv_fail(c, v->line, v->col, "%s.%s: nested too deep (two levels at most)", section, path);
+            tldr_status st = collect(c, v, section, path, depth + 1, out);
+            if (st != TLDR_OK) return st;
+            continue;
+        }
+        if (v->kind != YT_SCALAR || yt_is_null(v))
+            return pv_fail(c, v->kind == YT_SCALAR ? k->line : v->line, v->kind == YT_SCALAR ? k->col : v->col,
+                           "%s.%s %s", section, path, v->kind == YT_SCALAR ? "has no value" : "must be a single value");
+        if (!v->plain) return pv_fail(c, v->line, v->col, "%s.%s: quoted values are not accepted (got \"%s\")", section,
+                                      path, v->text);
+        if (out->n == TLDR_MAX_OPTIONS)
+            return pv_fail(c, k->line, k->col, "%s: more than %d keys", section, TLDR_MAX_OPTIONS);
+        if (strlen(path) >= sizeof out->item[0].key || v->len >= sizeof out->item[0].value)
+            return pv_fail(c, k->line, k->col, "%s.%s: key or value too long", section, path);
+        tldr_problem_option *o = &out->item[out->n++];
+        snprintf(o->key, sizeof o->key, "%s", path);
+        snprintf(o->value, sizeof o->value, "%s", v->text);
+        o->key_loc = (tldr_src_loc){k->line, k->col};
+        o->value_loc = (tldr_src_loc){v->line, v->col};
+    }
+    return TLDR_OK;
+}
+
+tldr_status tldr_problem_load_options(const pv_ctx *c, const yt_node *key, const yt_node *map, const char *section,
+                                      tldr_problem_options *out)
+{
+    if (yt_is_null(map) || map->kind != YT_MAPPING)
+        return pv_fail(c, map->kind == YT_SCALAR ? key->line : map->line, map->kind == YT_SCALAR ? key->col : map->col,
+                       "%s must be a mapping of keys (docs/simulation.md)", section);
+    out->n = 0;
+    return collect(c, map, section, "", 1, out);
+}
