@@ -85,7 +85,7 @@ tldr_status tldr_verification_create(tldr_verification **out, const tldr_task *t
     const tldr_solution *sol = tldr_schedule_solution(s);
     tldr_sim_task *k = &v->simtask;
     k->kind = t->climb ? TLDR_SIM_CLIMB : TLDR_SIM_ROLL;
-    k->target_rad = t->target_roll_rad;
+    k->target_rad = t->climb ? 0.0 : t->target_roll_rad; /* climbs are judged by where the centre of mass ends */
     k->end_at_rest = t->end_at_rest;
     k->margin_m = t->margin_m;
     k->t_final_s = sol->final_time_s;
