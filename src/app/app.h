@@ -33,6 +33,19 @@ typedef struct tldr_app_export_options {
  * budget exceeds a bound (the message gives the numbers and a rate that meets every bound). */
 tldr_status tldr_app_export(const char *path, const tldr_app_export_options *opt, tldr_error *err);
 
+typedef struct tldr_app_simulate_options {
+    const char *schedule_dir; /* the solve's results folder (NULL: results/<name>) */
+    const char *outdir;       /* NULL: <schedule_dir>/simulation */
+    const char *spread;       /* "--spread friction=0.2,mass=0.05" (NULL: simulate.spread keys, no spread run unless
+                               * one of these four is given) */
+    const char *samples, *seed, *jobs;
+    FILE *out;
+} tldr_app_simulate_options;
+
+/* `tldropt simulate FILE`: FILE's stored schedule replayed through the plant (src/sim) as the firmware plays it, and
+ * with a spread, on perturbed robots; a verdict, never an error, when the robot fails. */
+tldr_status tldr_app_simulate(const char *path, const tldr_app_simulate_options *opt, tldr_error *err);
+
 /* `tldropt check FILE`: validates FILE and prints the fully defaulted problem (itself a valid problem file). */
 tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err);
 

@@ -19,6 +19,10 @@ static const char *usage_text =
     "  export FILE [--rate HZ] [--format header,csv,json] [--schedule DIR] [-o DIR]\n"
     "                 the firmware setpoint tables of FILE's stored schedule (DIR/schedule.csv, default\n"
     "                 results/<name>/) into -o DIR (default <schedule dir>/firmware/); see docs/export-format.md\n"
+    "  simulate FILE [--schedule DIR] [--spread friction=0.2,mass=0.05] [--samples N] [--seed K] [--jobs J]\n"
+    "                 [-o DIR]  replay FILE's stored schedule through the plant (compliant contacts, actuator\n"
+    "                 loops; docs/simulation.md) as the firmware plays it, and with a spread on N perturbed\n"
+    "                 robots; writes simulation.csv, verify.svg, summary.json (default <schedule dir>/simulation/)\n"
     "  check FILE     validate FILE and print the fully defaulted problem, with units\n"
     "  paper [-o DIR] reproduce the numbers of Zevering et al. (2024) (printed vs corrected equations) and\n"
     "                 write its figures as SVG into DIR (default results/paper/)\n"
@@ -46,9 +50,9 @@ static int finish(tldr_status st, const tldr_error *err)
 }
 
 /* "FILE [-o DIR] [--progress] ..." style arguments shared by the commands; each command allows some (ALLOW_*). */
-enum { ALLOW_PROGRESS = 1, ALLOW_EXPORT = 2, ALLOW_NO_VERIFY = 4 };
+enum { ALLOW_PROGRESS = 1, ALLOW_EXPORT = 2, ALLOW_NO_VERIFY = 4, ALLOW_SIMULATE = 8 };
 typedef struct cmd_args {
-    const char *file, *outdir, *schedule, *rate, *format;
+    const char *file, *outdir, *schedule, *rate, *format, *spread, *samples, *seed, *jobs;
     int progress, no_verify;
 } cmd_args;
 
@@ -58,7 +62,11 @@ static int parse_args(int argc, char **argv, int want_file, int allow, cmd_args 
     for (int i = 0; i < argc; i++) {
         const char **value = NULL;
         if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) value = &a->outdir;
-        else if ((allow & ALLOW_EXPORT) && strcmp(argv[i], "--schedule") == 0) value = &a->schedule;
+        else if ((allow & (ALLOW_EXPORT | ALLOW_SIMULATE)) && strcmp(argv[i], "--schedule") == 0) value = &a->schedule;
+        else if ((allow & ALLOW_SIMULATE) && strcmp(argv[i], "--spread") == 0) value = &a->spread;
+        else if ((allow & ALLOW_SIMULATE) && strcmp(argv[i], "--samples") == 0) value = &a->samples;
+        else if ((allow & ALLOW_SIMULATE) && strcmp(argv[i], "--seed") == 0) value = &a->seed;
+        else if ((allow & ALLOW_SIMULATE) && strcmp(argv[i], "--jobs") == 0) value = &a->jobs;
         else if ((allow & ALLOW_EXPORT) && strcmp(argv[i], "--rate") == 0) value = &a->rate;
         else if ((allow & ALLOW_EXPORT) && strcmp(argv[i], "--format") == 0) value = &a->format;
         if (value) {
@@ -110,6 +118,16 @@ static int cmd_export(int argc, char **argv)
     return finish(tldr_app_export(a.file, &opt, &err), &err);
 }
 
+static int cmd_simulate(int argc, char **argv)
+{
+    cmd_args a;
+    int rc = parse_args(argc, argv, 1, ALLOW_SIMULATE, &a);
+    if (rc) return rc;
+    tldr_error err = {0};
+    const tldr_app_simulate_options opt = {a.schedule, a.outdir, a.spread, a.samples, a.seed, a.jobs, stdout};
+    return finish(tldr_app_simulate(a.file, &opt, &err), &err);
+}
+
 static int cmd_paper(int argc, char **argv)
 {
     cmd_args a;
@@ -137,6 +155,7 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "solve") == 0) return cmd_solve(argc - 2, argv + 2);
     if (strcmp(cmd, "check") == 0) return cmd_check(argc - 2, argv + 2);
     if (strcmp(cmd, "export") == 0) return cmd_export(argc - 2, argv + 2);
+    if (strcmp(cmd, "simulate") == 0) return cmd_simulate(argc - 2, argv + 2);
     if (strcmp(cmd, "paper") == 0) return cmd_paper(argc - 2, argv + 2);
     return usage_error("unknown command '%s'", cmd);
 }
