@@ -134,5 +134,18 @@ ok $(( rc != 2 )) "an unknown --format exits 2 (got $rc)"
 "$exe" export "$root/problems/roll-ideal.yaml" --schedule "$tmp/out" >/dev/null 2>&1; rc=$?
 ok $(( rc != 2 )) "export of a rod-less problem exits 2 (got $rc)"
 
+# The verification: solve replays the rod schedule through the plant and says so; simulate replays a stored schedule,
+# and a spread gives byte-identical files for one or two worker processes.
+grep -q '"verdict": "' "$tmp/lev/summary.json" && [ -s "$tmp/lev/simulation.csv" ] && grep -q "</svg>" "$tmp/lev/verify.svg"
+ok $? "solve wrote the verification (summary.json verdict, simulation.csv, verify.svg)"
+"$exe" simulate "$root/problems/leverage.yaml" --schedule "$tmp/lev" -o "$tmp/sim1" --spread friction=0.1,mass=0.05 --samples 4 --jobs 1 >"$tmp/simout" 2>&1; rc=$?
+grep -q "spread: [0-9]* of 4 samples verified" "$tmp/simout"; ok $(( rc != 0 || $? != 0 )) "simulate with a spread of 4 samples exits 0 and reports it ($(msg "$tmp/simout"))"
+"$exe" simulate "$root/problems/leverage.yaml" --schedule "$tmp/lev" -o "$tmp/sim2" --spread friction=0.1,mass=0.05 --samples 4 --jobs 2 >/dev/null 2>&1
+cmp -s "$tmp/sim1/spread.csv" "$tmp/sim2/spread.csv" && cmp -s "$tmp/sim1/simulation.csv" "$tmp/sim2/simulation.csv" &&
+    [ "$(grep -v cpu_s "$tmp/sim1/summary.json")" = "$(grep -v cpu_s "$tmp/sim2/summary.json")" ]
+ok $? "the same seed gives byte-identical outputs with 1 and 2 jobs (summary.json: all but its CPU timings)"
+"$exe" simulate "$root/problems/leverage.yaml" --schedule "$tmp/lev" --spread friction=2 >/dev/null 2>&1; rc=$?
+ok $(( rc != 2 )) "a spread fraction of 2 exits 2 (got $rc)"
+
 echo "1..$n"
 [ "$fails" -eq 0 ]
