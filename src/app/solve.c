@@ -9,6 +9,7 @@
 #include "app/stored.h"
 #include "core/result_set.h"
 #include "io/problem.h"
+#include "model/consistent_statics.h"
 #include "pipeline/pipeline.h"
 #include "task/objective.h"
 
@@ -89,6 +90,30 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     return st;
 }
 
+/* A climb's quasi-static numbers (model/consistent_statics.h), as comments after the problem. */
+static void print_climb_statics(FILE *out, const tldr_problem *p, const tldr_task *t)
+{
+    tldr_climb_statics cs;
+    tldr_climb_statics_of(&t->rods, 200, &cs);
+    const double F_plan = (1.0 - p->limits.force_margin) * t->rods.F_max;
+    fprintf(out, "# climb statics (one rod on the lower ground holds the sphere at each pivot angle; docs/model.md 4.4):\n");
+    if (cs.onset.rod >= 0)
+        fprintf(out, "#   at onset (phi0 = %.4f rad): rod %d at zeta = %.3f rad, extension %.4f m, needs %.1f N "
+                     "(max_force %.1f N, %.1f N for the plan)\n",
+                tldr_consistent_edge_phi0(&t->rods), cs.onset.rod, cs.onset.zeta_rad, cs.onset.extension_m,
+                cs.onset.force_N, t->rods.F_max, F_plan);
+    else
+        fprintf(out, "#   at onset no rod reaches the lower ground behind the sphere\n");
+    if (isfinite(cs.peak_force_N))
+        fprintf(out, "#   the largest static force over the pivot: %.1f N at phi = %.4f rad\n", cs.peak_force_N,
+                cs.peak_phi_rad);
+    if (!isnan(cs.unreachable_hi_rad))
+        fprintf(out, "#   no rod reaches the lower ground for phi in [%.4f, %.4f] rad: the sphere must carry momentum "
+                     "through those angles\n", cs.unreachable_lo_rad, cs.unreachable_hi_rad);
+    fprintf(out, "#   the edge friction a static pivot needs: %.3f (world.friction.edge %.3f, %.3f after "
+                 "friction_margin)\n", cs.edge_friction_needed, t->rods.mu_E, (1.0 - p->limits.friction_margin) * t->rods.mu_E);
+}
+
 tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
 {
     tldr_problem p;
@@ -96,5 +121,12 @@ tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
     tldr_sim_settings sim;
     if (st == TLDR_OK) st = tldr_app_sim_settings(&p, &sim, NULL, err); /* simulate: keys are src/sim's to check */
     if (st == TLDR_OK && out) tldr_problem_print(out, &p);
+    if (st == TLDR_OK && out && p.task.type == TLDR_TASK_CLIMB) {
+        tldr_task *t = NULL;
+        tldr_error terr = {0};
+        if (tldr_task_build(&t, &p, &terr) == TLDR_OK) print_climb_statics(out, &p, t);
+        else fprintf(out, "# %s\n", terr.msg); /* a climb the pre-solve checks refuse: say why, as solve would */
+        tldr_task_free(t);
+    }
     return st;
 }
