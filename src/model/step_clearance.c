@@ -16,7 +16,7 @@ typedef struct clear_data {
 double tldr_step_clearance_of(double tx, double ty, double x_e, double h, double delta)
 {
     const double a = x_e - tx, b = ty - h;
-    return a + b + sqrt((a - b) * (a - b) + delta * delta) - delta;
+    return a + b + sqrt((a - b) * (a - b) + delta * delta);
 }
 
 /* Rod i's tip and its derivatives in (theta, l_i): value v, gradient g = (d/dtheta, d/dl), Hessian
@@ -63,7 +63,7 @@ static double clearance(const clear_data *d, const double *x, int i, double g[2]
         const double ha = -t.hx[e], hb = t.hy[e];
         H[e] = ha + hb + q * (ha - hb) + k * (ga[pi[e]] - gb[pi[e]]) * (ga[pj[e]] - gb[pj[e]]);
     }
-    return a + b + s - d->delta;
+    return a + b + s;
 }
 
 static tldr_var_info var_info(const tldr_model *m, tldr_var_kind kind, int i)

@@ -1,13 +1,17 @@
 /* A model wrapper that appends, for each rod of a consistent-model robot climbing a step, how far its tip stays out
  * of the step (the block x > x_e, y < h):
  *
- *   step_clear_i = a + b + sqrt((a - b)^2 + delta^2) - delta  [m],   a = x_e - tip_x,  b = tip_y - h,
+ *   step_clear_i = a + b + sqrt((a - b)^2 + delta^2)  [m],   a = x_e - tip_x,  b = tip_y - h,
  *
- * a smooth maximum of a and b (times 2, shifted): step_clear_i >= 0 guarantees max(a, b) >= 0, i.e. the tip is
- * behind the edge's plane or above the step's top, and it cuts only a rounding of radius ~delta at the corner.
- * The consistent model's contacts are on the lower ground (gap_i); without this bound a tip may pass through the
- * step, which the real robot cannot do. Tip = C + (r + l_i)(-sin zeta_i, -cos zeta_i), zeta_i = theta + alpha_i,
- * with the centre C of mode R (rolling) or E (pivoting on the edge) as in consistent.h. Exact derivatives. */
+ * a smooth maximum of a and b (times 2): step_clear_i >= 0 means the tip is behind the edge's plane or above the
+ * step's top, except within a corner region where it may be up to delta/2 inside both (the smooth maximum exceeds
+ * the true one by at most delta/2). That side of the approximation is the one that works: a retracted rod's tip is
+ * on the shell, and while the sphere pivots on the edge the shell point that touches it stays there, so a rod
+ * pointing at the contact has its tip exactly at the corner — a smoothing that cut into the corner instead would
+ * make that pivot infeasible. The consistent model's contacts are on the lower ground (gap_i); without this bound a
+ * tip may pass through the step, which the real robot cannot do. Tip = C + (r + l_i)(-sin zeta_i, -cos zeta_i),
+ * zeta_i = theta + alpha_i, with the centre C of mode R (rolling) or E (pivoting on the edge) as in consistent.h.
+ * Exact derivatives. */
 #ifndef TLDR_MODEL_STEP_CLEARANCE_H
 #define TLDR_MODEL_STEP_CLEARANCE_H
 

@@ -212,4 +212,11 @@ typedef struct tldr_ocp_violation {
 tldr_status tldr_ocp_check_between(tldr_ocp *ocp, const tldr_solution *sol, int samples, double *per_interval,
                                    tldr_ocp_violation *worst, tldr_error *err);
 
+/* The n worst-violated constraints at NLP point x (n values, e.g. a failed solve's last iterate), each relative to
+ * its NLP scale: variable bounds and boundary conditions, the dynamics (defects), path outputs, final outputs,
+ * Bernstein rows, links and jumps; one entry per kind of row and variable (its worst point), worst first, into
+ * list[0 .. *count). */
+tldr_status tldr_ocp_worst_violations(tldr_ocp *ocp, const double *x, int n, tldr_ocp_violation *list, int *count,
+                                      tldr_error *err);
+
 #endif

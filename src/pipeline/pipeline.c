@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "core/text.h"
+
 void tldr_pipeline_settings_default(tldr_pipeline_settings *s)
 {
     memset(s, 0, sizeof *s);
@@ -62,7 +64,47 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
         }
     }
     const tldr_stage_start cold = {0};
+    if (t->initial_guess) { /* the task's constructed start; its straight lines if the homotopy fails from there */
+        tldr_solution guess;
+        tldr_status st = t->initial_guess(t, &guess, err);
+        if (st != TLDR_OK) return st;
+        const tldr_stage_start from = {&guess, NULL, NULL, NULL, NULL, NULL, 0, 0};
+        tldr_solve_record tried = *rec;
+        tldr_error gerr = {0};
+        st = tldr_pipeline_homotopy(t, 0, &from, ss, &res->final, &tried, &gerr);
+        tldr_solution_free(&guess);
+        if (st == TLDR_OK) {
+            *rec = tried;
+            return TLDR_OK;
+        }
+        if (st != TLDR_ERR_NOT_CONVERGED) return tldr_error_set(err, st, "%s", gerr.msg);
+        tldr_stage_output_free(&res->final);
+        rec->iterations = tried.iterations; /* the failed attempt's effort counts */
+        rec->solve_seconds = tried.solve_seconds;
+        tldr_findings_warn(&res->findings, "from the task's constructed start the solve did not converge (%.200s); "
+                                          "solved from the straight-line start", gerr.msg);
+    }
     return tldr_pipeline_homotopy(t, 0, &cold, ss, &res->final, rec, err);
+}
+
+/* Appends to a failed solve's message the constraints its last iterate violates most (which, phase, time). */
+static void explain_failure(const tldr_task *t, tldr_stage_output *failed, tldr_error *err)
+{
+    if (!err || !failed->ocp || !failed->x) return;
+    tldr_ocp_violation worst[3];
+    int n = 0;
+    tldr_error verr = {0};
+    if (tldr_ocp_worst_violations(failed->ocp, failed->x, 3, worst, &n, &verr) != TLDR_OK || n == 0) return;
+    char buf[TLDR_ERROR_MSG_LEN] = "";
+    for (int k = 0; k < n; k++) {
+        const tldr_ocp_violation *v = &worst[k];
+        char where[96] = "";
+        if (v->phase >= 0) snprintf(where, sizeof where, " in phase %d (%s) at t = %.3f s", v->phase,
+                                    t->phase[v->phase].label, v->t_s);
+        tldr_text_append(buf, sizeof buf, "; ", "%s%s, by %.2g of its scale", v->what, where, v->worst);
+    }
+    const size_t len = strlen(err->msg);
+    snprintf(err->msg + len, sizeof err->msg - len, ". Most violated at the last iterate: %s", buf);
 }
 
 tldr_status tldr_pipeline_run(const tldr_task *t, const tldr_pipeline_settings *s, tldr_pipeline_result *res,
@@ -78,6 +120,7 @@ tldr_status tldr_pipeline_run(const tldr_task *t, const tldr_pipeline_settings *
     tldr_solver_settings ss;
     tldr_pipeline_solver_settings(t, s, &ss);
     tldr_status st = solve_first_mesh(t, s, &ss, res, err);
+    if (st == TLDR_ERR_NOT_CONVERGED) explain_failure(t, &res->final, err);
     if (st == TLDR_ERR_NOT_CONVERGED && t->failure_hint) t->failure_hint(t, err);
     if (st == TLDR_OK) {
         const double eps = t->nladder ? t->ladder[t->nladder - 1] : NAN;

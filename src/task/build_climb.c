@@ -132,6 +132,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
     t->climb = 1;
     t->margin_m = p->task.margin_m;
     t->failure_hint = climb_hint;
+    t->initial_guess = tldr_climb_guess;
     t->post_solve[t->npost++] = step_check;
     t->post_solve[t->npost++] = tldr_rod_energy_report;
     const int K = cp.K, rolls = p->task.step_distance_m > 0;

@@ -42,6 +42,9 @@ tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp,
 void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
                                  const tldr_model *m, int sides);
 
+/* A climb's quasi-static starting point (climb_guess.c): the task's initial_guess hook. */
+tldr_status tldr_climb_guess(const tldr_task *t, tldr_solution *out, tldr_error *err);
+
 /* Post-solve hook of rod tasks: the energy balance of the schedule, sampled through the interpolant at 20 points per
  * interval (findings group "energy", all in J): delta_E (kinetic + potential, end minus start), actuator_work
  * (integral of sum F_i ldot_i), tip_friction_work (sum T_i vt_i), tip_normal_work (sum lambda_i vn_i: 0 for a tip that

@@ -102,6 +102,8 @@ typedef struct tldr_task tldr_task;
 typedef void (*tldr_task_failure_hint)(const tldr_task *t, tldr_error *err); /* prefixes a failed solve's message */
 typedef tldr_status (*tldr_task_post_solve)(const tldr_task *t, const tldr_ocp *ocp, const tldr_solution *sol,
                                             tldr_findings *out, tldr_error *err);
+/* A constructed starting point in the task's variables (any mesh; free with tldr_solution_free). */
+typedef tldr_status (*tldr_task_guess)(const tldr_task *t, tldr_solution *out, tldr_error *err);
 
 struct tldr_objective_row; /* objective.h */
 
@@ -145,6 +147,9 @@ struct tldr_task {
     tldr_task *warm_start;
 
     tldr_task_failure_hint failure_hint;
+    /* A starting point better than the straight lines of the description (e.g. a climb's quasi-static pivot); the
+     * pipeline starts from it and falls back to the straight lines when the homotopy fails from it. NULL: none. */
+    tldr_task_guess initial_guess;
     int npost;
     tldr_task_post_solve post_solve[4]; /* run in order after a solve */
     char warnings[1024]; /* pre-solve physics warnings ("" if none) */

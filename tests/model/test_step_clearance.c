@@ -1,6 +1,7 @@
 /* Step-clearance wrapper (src/model/step_clearance.h) around the implicit consistent model in modes R and E:
  * exact derivatives vs finite differences at random points (tight masks), the values against the tip geometry
- * computed here, and the sign convention: >= 0 exactly when the tip is outside the step (up to the corner rounding). */
+ * computed here, and the sign convention: >= 0 exactly when the tip is outside the step, up to delta/2 inside its
+ * corner. */
 #include <math.h>
 #include <stdio.h>
 
@@ -72,7 +73,7 @@ int main(void)
                     checked++;
                     sign_ok &= (v >= 0) == (outside >= 0);
                 }
-                if (v >= 0) sign_ok &= outside >= -1e-15; /* clearance >= 0 always means outside */
+                if (v >= 0) sign_ok &= outside >= -0.5 * delta - 1e-15; /* >= 0: outside, or within delta/2 of it */
             }
         }
         tap_ok(t.fails == 0 && t.jmax < 1e-6, "mode %s: Jacobian vs FD, worst %.2e (200 points)", name, t.jmax);
@@ -80,7 +81,7 @@ int main(void)
         tap_ok(t.viol == 0, "mode %s: no nonzero outside the masks (%d)", name, t.viol);
         tap_ok(worst_val < 1e-14, "mode %s: values match the tip geometry (worst %.1e m)", name, worst_val);
         tap_ok(sign_ok && checked > 100, "mode %s: clearance >= 0 exactly when the tip is outside the step (%d tips "
-               "farther than delta from the boundary)", name, checked);
+               "farther than delta from the boundary), and never deeper than delta/2 inside", name, checked);
         fd_tally_free(&t);
         tldr_model_destroy(&m);
         tldr_model_destroy(&inner);
