@@ -11,7 +11,7 @@ typedef struct approach_data {
     const tldr_model *inner;
     int K, edge;
     double r, phase, h, phi0, theta_e, tau, v_touch;
-    char names[2 * TLDR_CONSISTENT_MAX_RODS][24];
+    char names[3 * TLDR_CONSISTENT_MAX_RODS][24];
 } approach_data;
 
 /* A function of rod i's local variables v = (theta, theta_dot, l_i, ldot_i): value, gradient, Hessian (4 x 4). */
@@ -54,12 +54,19 @@ static void gap_jets(const approach_data *d, const double *x, int i, jet *gap, j
     rate->H[1][0] += -d->r * cp;
 }
 
-/* Output k (0: vn_i, 1: land_i) of rod i as a jet. */
+/* Output k (0: vn_i, 1: land_i, 2: clear_i) of rod i as a jet. */
 static jet output(const approach_data *d, const double *x, int i, int k)
 {
     jet gap, rate;
     gap_jets(d, x, i, &gap, &rate);
     if (k == 0) return rate;
+    if (k == 2) { /* clear_i = gap_i - g_c (1 - exp(-l_i / l_s)) */
+        const double e = exp(-x[tldr_consistent_ix_l(d->K, i)] / TLDR_TIP_CLEAR_LENGTH_M);
+        gap.v -= TLDR_TIP_CLEARANCE_M * (1 - e);
+        gap.g[2] -= TLDR_TIP_CLEARANCE_M * e / TLDR_TIP_CLEAR_LENGTH_M;
+        gap.H[2][2] += TLDR_TIP_CLEARANCE_M * e / (TLDR_TIP_CLEAR_LENGTH_M * TLDR_TIP_CLEAR_LENGTH_M);
+        return gap;
+    }
     jet o = rate;
     o.v += d->v_touch + gap.v / d->tau;
     for (int a = 0; a < 4; a++) {
@@ -79,7 +86,8 @@ static tldr_var_info var_info(const tldr_model *m, tldr_var_kind kind, int i)
 {
     const approach_data *d = m->data;
     const tldr_model *in = d->inner;
-    if (kind == TLDR_VAR_OUTPUT && i >= in->nc) return (tldr_var_info){d->names[i - in->nc], "m/s"};
+    if (kind == TLDR_VAR_OUTPUT && i >= in->nc)
+        return (tldr_var_info){d->names[i - in->nc], i - in->nc < 2 * d->K ? "m/s" : "m"};
     return in->ops->var_info(in, kind, i);
 }
 
@@ -91,7 +99,7 @@ static tldr_status eval(const tldr_model *m, const double *x, const double *u, d
     if (st != TLDR_OK) return st;
     const int ny = tldr_model_ny(in);
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 2; k++) y[ny + k * d->K + i] = output(d, x, i, k).v;
+        for (int k = 0; k < 3; k++) y[ny + k * d->K + i] = output(d, x, i, k).v;
     return TLDR_OK;
 }
 
@@ -103,7 +111,7 @@ static tldr_status jac(const tldr_model *m, const double *x, const double *u, do
     tldr_status st = in->ops->jac(in, x, u, J, err);
     if (st != TLDR_OK) return st;
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 2; k++) {
+        for (int k = 0; k < 3; k++) {
             double *row = J + (size_t)(ny + k * d->K + i) * nz;
             memset(row, 0, sizeof(double) * (size_t)nz);
             const jet o = output(d, x, i, k);
@@ -121,7 +129,7 @@ static tldr_status hess(const tldr_model *m, const double *x, const double *u, c
     tldr_status st = in->ops->hess(in, x, u, w, H, err); /* reads the first ny weights only */
     if (st != TLDR_OK) return st;
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 2; k++) {
+        for (int k = 0; k < 3; k++) {
             const double wi = w[ny + k * d->K + i];
             if (wi == 0) continue;
             const jet o = output(d, x, i, k);
@@ -138,7 +146,7 @@ static void jac_mask(const tldr_model *m, unsigned char *mask)
     const int nz = tldr_model_nz(in), ny = tldr_model_ny(in);
     in->ops->jac_mask(in, mask);
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 2; k++) {
+        for (int k = 0; k < 3; k++) {
             unsigned char *row = mask + (size_t)(ny + k * d->K + i) * nz;
             memset(row, 0, (size_t)nz);
             for (int a = 0; a < 4; a++) row[column(d, i, a)] = 1;
@@ -153,9 +161,9 @@ static void hess_mask(const tldr_model *m, unsigned char *mask)
     in->ops->hess_mask(in, mask);
     /* (theta, theta_dot, l_i, ldot_i) pairs that a rate or gap couples; theta_dot-theta_dot, theta_dot-ldot, l-l,
      * l-ldot and ldot-ldot are zero */
-    static const int pa[5][2] = {{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 2}};
+    static const int pa[6][2] = {{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 2}, {2, 2}}; /* l-l: the clearance's */
     for (int i = 0; i < d->K; i++)
-        for (int e = 0; e < 5; e++) {
+        for (int e = 0; e < 6; e++) {
             const int a = column(d, i, pa[e][0]), b = column(d, i, pa[e][1]);
             mask[(size_t)a * nz + b] = mask[(size_t)b * nz + a] = 1;
         }
@@ -193,11 +201,12 @@ tldr_status tldr_tip_approach_create(tldr_model *out, const tldr_model *inner, c
     for (int i = 0; i < p->K; i++) {
         snprintf(d->names[i], sizeof d->names[i], "vn_%d", i);
         snprintf(d->names[p->K + i], sizeof d->names[p->K + i], "land_%d", i);
+        snprintf(d->names[2 * p->K + i], sizeof d->names[2 * p->K + i], "clear_%d", i);
     }
     out->ops = &approach_ops;
     out->data = d;
     out->nx = inner->nx;
     out->nu = inner->nu;
-    out->nc = inner->nc + 2 * p->K;
+    out->nc = inner->nc + 3 * p->K;
     return TLDR_OK;
 }

@@ -3,16 +3,22 @@
  *
  *   vn_i   = d gap_i / dt  [m/s]                              (the tip's vertical velocity; < 0: approaching)
  *   land_i = vn_i + v_touch + gap_i / tau_land  [m/s] >= 0    (what the OCP bounds)
+ *   clear_i = gap_i - g_c (1 - exp(-l_i / l_s))  [m]          (>= 0: an extended tip stays g_c off the ground)
  *
  * With land_i >= 0 a tip may approach the ground no faster than v_touch + gap / tau_land: it slows as the gap
  * closes and touches down at v_touch at most, instead of hitting it (the rigid model has no cost for an impact, so
- * without this an optimum uses them). gap_i = C_y - (r + l_i) cos zeta_i with the centre C of mode R (rolling, C_y =
+ * without this an optimum uses them). clear_i is for rods that must not touch the ground (a leverage-only roll): a
+ * tip flush with the shell (l_i = 0) is the shell, anything extended keeps TLDR_TIP_CLEARANCE_M of clearance, or a
+ * compliant ground would take its weight where the plan says none. gap_i = C_y - (r + l_i) cos zeta_i with the centre C of mode R (rolling, C_y =
  * r) or E (pivoting on the edge, C_y = h + r cos phi), as in consistent.h. Exact derivatives (hand-derived; FD-tested
  * in tests/model/test_tip_approach.c). */
 #ifndef TLDR_MODEL_TIP_APPROACH_H
 #define TLDR_MODEL_TIP_APPROACH_H
 
 #include "model/consistent.h"
+
+#define TLDR_TIP_CLEARANCE_M 2e-3    /* g_c */
+#define TLDR_TIP_CLEAR_LENGTH_M 1e-3 /* l_s: the clearance is fully required from a few l_s of extension on */
 
 /* Wraps `inner` (a consistent-model phase of `mode` R or E with parameters p; borrowed, must outlive out).
  * tau_land_s > 0, v_touch_mps >= 0. */

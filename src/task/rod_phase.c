@@ -150,12 +150,18 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         ph->c_scale[lv] = Mg * cp->v_max;
         if ((st = tldr_task_add_relaxed(t, phase, lv, Mg * cp->v_max, err)) != TLDR_OK) return st;
     }
-    /* soft touch-downs: land_i = vn_i + v_touch + gap_i / tau >= 0 (src/model/tip_approach.h) */
+    /* soft touch-downs: land_i = vn_i + v_touch + gap_i / tau >= 0; and in a leverage-only roll, where no tip may
+     * bear on the ground, extended tips clear of it: clear_i >= 0 (src/model/tip_approach.h) */
     for (int i = 0; i < K; i++) {
-        const int land = tldr_task_out(m, "land_%d", i);
-        if (land < 0) continue;
-        ph->c_lo[land] = 0.0;
-        ph->c_scale[land] = cp->v_max;
+        const int land = tldr_task_out(m, "land_%d", i), clear = tldr_task_out(m, "clear_%d", i);
+        if (land >= 0) {
+            ph->c_lo[land] = 0.0;
+            ph->c_scale[land] = cp->v_max;
+        }
+        if (clear >= 0 && lever) {
+            ph->c_lo[clear] = 0.0;
+            ph->c_scale[clear] = r;
+        }
     }
     /* what the objectives weight (objective.c): actuator forces, positive powers, the rod accelerations */
     for (int i = 0; i < K && st == TLDR_OK; i++) {

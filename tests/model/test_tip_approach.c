@@ -46,13 +46,14 @@ int main(void)
             tap_ok(0, "mode %s: create (%s)", name, err.msg);
             continue;
         }
-        tap_ok(m.nc == inner.nc + 2 * p.K && tldr_model_find(&m, TLDR_VAR_OUTPUT, "vn_2") == inner.nc + 2 &&
-                   tldr_model_find(&m, TLDR_VAR_OUTPUT, "land_2") == inner.nc + p.K + 2,
-               "mode %s: vn_i and land_i appended after the inner outputs", name);
+        tap_ok(m.nc == inner.nc + 3 * p.K && tldr_model_find(&m, TLDR_VAR_OUTPUT, "vn_2") == inner.nc + 2 &&
+                   tldr_model_find(&m, TLDR_VAR_OUTPUT, "land_2") == inner.nc + p.K + 2 &&
+                   tldr_model_find(&m, TLDR_VAR_OUTPUT, "clear_2") == inner.nc + 2 * p.K + 2,
+               "mode %s: vn_i, land_i and clear_i appended after the inner outputs", name);
         fd_tally t;
         fd_tally_init(&t, &m);
         double x[64] = {0}, u[64] = {0}, w[256], y[256], xp[64], xm[64];
-        double worst_vn = 0, worst_land = 0;
+        double worst_vn = 0, worst_land = 0, worst_clear = 0;
         for (int trial = 0; trial < 200; trial++) {
             x[0] = mode ? tldr_consistent_edge_theta(&p) + urand(&s, -0.2, 0.6) : urand(&s, -1, 2);
             for (int i = 1; i < m.nx; i++) x[i] = urand(&s, -0.5, 0.5);
@@ -76,6 +77,9 @@ int main(void)
                 const double vn = y[m.nx + inner.nc + i], land = y[m.nx + inner.nc + p.K + i];
                 worst_vn = fmax(worst_vn, fabs(vn - rate));
                 worst_land = fmax(worst_land, fabs(land - (vn + vt + tip_height(&p, mode, x, i) / tau)));
+                const double l = x[tldr_consistent_ix_l(p.K, i)], clear = y[m.nx + inner.nc + 2 * p.K + i];
+                worst_clear = fmax(worst_clear, fabs(clear - (tip_height(&p, mode, x, i) -
+                                                              TLDR_TIP_CLEARANCE_M * (1 - exp(-l / TLDR_TIP_CLEAR_LENGTH_M)))));
             }
         }
         tap_ok(t.fails == 0 && t.jmax < 1e-6, "mode %s: Jacobian vs FD, worst %.2e (200 points)", name, t.jmax);
@@ -83,6 +87,8 @@ int main(void)
         tap_ok(t.viol == 0, "mode %s: no nonzero outside the masks (%d)", name, t.viol);
         tap_ok(worst_vn < 1e-8, "mode %s: vn_i is d gap_i/dt of the geometry (worst %.1e m/s)", name, worst_vn);
         tap_ok(worst_land < 1e-12, "mode %s: land_i = vn_i + v_touch + gap_i / tau (worst %.1e m/s)", name, worst_land);
+        tap_ok(worst_clear < 1e-14, "mode %s: clear_i = gap_i - g_c (1 - exp(-l_i / l_s)) (worst %.1e m)", name,
+               worst_clear);
         fd_tally_free(&t);
         tldr_model_destroy(&m);
         tldr_model_destroy(&inner);
