@@ -2,7 +2,7 @@
  *
  * Why a tree and not a schema-driven event walk: duplicate keys, "missing required key" and cross-key checks all
  * need to see a whole mapping, and a tree keeps the 1-based source position of every node for the error message.
- * Private to src/io. */
+ * Read by src/io's loader; src/sweep reads sweep files through it and edits and writes trees with io/yaml_doc.h. */
 #ifndef TLDR_IO_YAML_TREE_H
 #define TLDR_IO_YAML_TREE_H
 
@@ -19,6 +19,7 @@ typedef struct yt_node {
     char *text;    /* NUL-terminated copy; may contain an embedded NUL from a "\0" escape, see len */
     size_t len;    /* bytes in text */
     int plain;     /* 1 for an unquoted (plain) scalar, 0 for quoted or block scalars */
+    int origin;    /* which document the node was read from, for trees assembled from several (yt_parse: 0) */
     /* mappings (keys and values alternate: items[2i] is a key, items[2i+1] its value) and sequences */
     struct yt_node **items;
     size_t n, cap;

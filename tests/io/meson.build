@@ -13,3 +13,6 @@ test('io_problem_bad',
 test('io_problem_robust',
   executable('test_problem_robust', 'test_problem_robust.c', include_directories : test_inc, dependencies : io_dep),
   args : [io_problems_dir], protocol : 'tap', suite : 'io')
+test('io_yaml_emit',
+  executable('test_yaml_emit', 'test_yaml_emit.c', include_directories : test_inc, dependencies : io_dep),
+  args : [io_problems_dir], protocol : 'tap', suite : 'io')
