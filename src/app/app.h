@@ -46,6 +46,29 @@ typedef struct tldr_app_simulate_options {
  * with a spread, on perturbed robots; a verdict, never an error, when the robot fails. */
 tldr_status tldr_app_simulate(const char *path, const tldr_app_simulate_options *opt, tldr_error *err);
 
+typedef struct tldr_app_sweep_options {
+    const char *outdir; /* -o DIR (NULL: results/<sweep name>) */
+    const char *jobs;   /* run: "-j N", solves at once (NULL: the number of cores) */
+    const char *shard;  /* run: "--shard I/N", the points with index = I (mod N) (NULL: all) */
+    const char *tasks;  /* slurm: "--tasks N", array tasks (NULL: one per point, at most 1000) */
+    int retry_failed;   /* run: 1 solves points with a recorded failure again */
+    int no_verify;      /* run, slurm: --no-verify passed to every solve */
+    FILE *out, *log;    /* log gets the progress line when it is a terminal */
+} tldr_app_sweep_options;
+
+/* `tldropt sweep run SWEEP`: every point of the sweep (or of its shard) not yet done, each `tldropt solve` in a
+ * worker process, at most N at once, into DIR/points/<id>/; without --shard then `sweep collect DIR`. A failed point
+ * is a result, not an error; the status is an error only for a bad sweep file (or a point that is not a valid
+ * problem, found before anything runs), an I/O error, or an interruption (run it again to continue). */
+tldr_status tldr_app_sweep_run(const char *path, const tldr_app_sweep_options *opt, tldr_error *err);
+
+/* `tldropt sweep collect DIR`: DIR/sweep.csv, summary.json and the plots from the points' folders. */
+tldr_status tldr_app_sweep_collect(const char *dir, const tldr_app_sweep_options *opt, tldr_error *err);
+
+/* `tldropt sweep slurm SWEEP`: DIR prepared and DIR/slurm/ written (a job array of shards and a collect job after
+ * it; docs/sweeps.md). */
+tldr_status tldr_app_sweep_slurm(const char *path, const tldr_app_sweep_options *opt, tldr_error *err);
+
 /* `tldropt check FILE`: validates FILE and prints the fully defaulted problem (itself a valid problem file). */
 tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err);
 

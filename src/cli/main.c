@@ -23,6 +23,15 @@ static const char *usage_text =
     "                 [-o DIR]  replay FILE's stored schedule through the plant (compliant contacts, actuator\n"
     "                 loops; docs/simulation.md) as the firmware plays it, and with a spread on N perturbed\n"
     "                 robots; writes simulation.csv, verify.svg, summary.json (default <schedule dir>/simulation/)\n"
+    "  sweep run SWEEP [-j N] [-o DIR] [--shard I/N] [--retry-failed] [--no-verify]\n"
+    "                 solve every point of the design sweep in SWEEP (docs/sweeps.md), N at once (default:\n"
+    "                 the number of cores), each in its own process, into DIR/points/ (default\n"
+    "                 results/<name>/); resumable; then write DIR/sweep.csv, summary.json and plots.\n"
+    "                 --shard I/N runs the points with index = I (mod N) and leaves the table to collect\n"
+    "  sweep collect DIR\n"
+    "                 DIR/sweep.csv, summary.json and plots from the points' folders (after shards)\n"
+    "  sweep slurm SWEEP [--tasks N] [-o DIR] [--no-verify]\n"
+    "                 write DIR/slurm/: a Slurm job array of N shards and a collect job after it\n"
     "  check FILE     validate FILE and print the fully defaulted problem, with units\n"
     "  paper [-o DIR] reproduce the numbers of Zevering et al. (2024) (printed vs corrected equations) and\n"
     "                 write its figures as SVG into DIR (default results/paper/)\n"
@@ -137,6 +146,47 @@ static int cmd_paper(int argc, char **argv)
     return finish(tldr_app_paper(a.outdir ? a.outdir : "results/paper", stdout, &err), &err);
 }
 
+/* tldropt sweep run|collect|slurm ...: each subcommand takes one file (or folder) and its own options. */
+static int cmd_sweep(int argc, char **argv)
+{
+    if (argc < 1) return usage_error("%s", "sweep needs a subcommand: run, collect or slurm");
+    const char *sub = argv[0];
+    const int run = strcmp(sub, "run") == 0, collect = strcmp(sub, "collect") == 0, slurm = strcmp(sub, "slurm") == 0;
+    if (!run && !collect && !slurm) return usage_error("unknown sweep subcommand '%s' (run, collect, slurm)", sub);
+    tldr_app_sweep_options opt;
+    memset(&opt, 0, sizeof opt);
+    opt.out = stdout;
+    opt.log = stderr;
+    const char *file = NULL;
+    for (int i = 1; i < argc; i++) {
+        const char **value = NULL;
+        const char *a = argv[i];
+        if (!collect && (strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0)) value = &opt.outdir;
+        else if (run && (strcmp(a, "-j") == 0 || strcmp(a, "--jobs") == 0)) value = &opt.jobs;
+        else if (run && strcmp(a, "--shard") == 0) value = &opt.shard;
+        else if (slurm && strcmp(a, "--tasks") == 0) value = &opt.tasks;
+        if (value) {
+            if (i + 1 >= argc) return usage_error("option %s needs a value", a);
+            *value = argv[++i];
+        } else if (run && strcmp(a, "--retry-failed") == 0) {
+            opt.retry_failed = 1;
+        } else if (!collect && strcmp(a, "--no-verify") == 0) {
+            opt.no_verify = 1;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            return usage_error("unknown option '%s'", a);
+        } else if (!file) {
+            file = a;
+        } else {
+            return usage_error("unexpected argument '%s'", a);
+        }
+    }
+    if (!file) return usage_error("%s", collect ? "sweep collect needs the sweep's DIR" : "missing SWEEP file");
+    tldr_error err = {0};
+    if (run) return finish(tldr_app_sweep_run(file, &opt, &err), &err);
+    if (collect) return finish(tldr_app_sweep_collect(file, &opt, &err), &err);
+    return finish(tldr_app_sweep_slurm(file, &opt, &err), &err);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -157,5 +207,6 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "export") == 0) return cmd_export(argc - 2, argv + 2);
     if (strcmp(cmd, "simulate") == 0) return cmd_simulate(argc - 2, argv + 2);
     if (strcmp(cmd, "paper") == 0) return cmd_paper(argc - 2, argv + 2);
+    if (strcmp(cmd, "sweep") == 0) return cmd_sweep(argc - 2, argv + 2);
     return usage_error("unknown command '%s'", cmd);
 }

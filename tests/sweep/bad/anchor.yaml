@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  robot.mass: &m [1, 2]

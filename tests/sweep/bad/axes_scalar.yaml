@@ -1,0 +1,2 @@
+base: ../data/ideal.yaml
+axes: robot.mass

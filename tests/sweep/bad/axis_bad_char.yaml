@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  robot/mass: [1, 2]

@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  task.distance.x: [1, 2]

@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  name: [a, b]

@@ -1,0 +1,3 @@
+base: ../data/missing.yaml
+axes:
+  robot.mass: [1, 2]

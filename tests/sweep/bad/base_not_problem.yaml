@@ -1,0 +1,3 @@
+base: ../data/list.yaml
+axes:
+  robot.mass: [1, 2]

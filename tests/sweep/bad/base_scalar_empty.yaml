@@ -1,0 +1,3 @@
+base:
+axes:
+  robot.mass: [1, 2]

@@ -1,0 +1,4 @@
+base: ../data/ideal.yaml
+combine: product
+axes:
+  robot.mass: [1, 2]

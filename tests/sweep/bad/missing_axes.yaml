@@ -1,0 +1,1 @@
+base: ../data/ideal.yaml

@@ -1,0 +1,2 @@
+axes:
+  robot.mass: [1, 2]

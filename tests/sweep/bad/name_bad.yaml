@@ -1,0 +1,4 @@
+name: a/b
+base: ../data/ideal.yaml
+axes:
+  robot.mass: [1, 2]

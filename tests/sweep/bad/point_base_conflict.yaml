@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  task.type: [roll, climb]

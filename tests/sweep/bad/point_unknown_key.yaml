@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  limits.max_forse: [10, 20]

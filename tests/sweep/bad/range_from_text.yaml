@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  robot.mass: {from: ten, to: 20, steps: 3}

@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axes:
+  robot.mass: {from: 10, to: 20, steps: 2.5}

@@ -1,0 +1,4 @@
+base: ../data/ideal.yaml
+samples: 10
+axes:
+  robot.mass: [1, 2]

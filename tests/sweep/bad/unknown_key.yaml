@@ -1,0 +1,3 @@
+base: ../data/ideal.yaml
+axis:
+  robot.mass: [1, 2]
