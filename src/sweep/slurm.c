@@ -43,10 +43,10 @@ static void write_array(FILE *f, const tldr_sweep *sw, const tldr_sweep_slurm_se
     fprintf(f, "#SBATCH --job-name=tldropt-%s\n", sw->name);
     fprintf(f, "#SBATCH --array=0-%d\n", tasks - 1);
     fputs("#SBATCH --ntasks=1\n"
-          "#SBATCH --cpus-per-task=1\n"
-          "#SBATCH --mem-per-cpu=1G\n"
-          "#SBATCH --time=04:00:00\n",
+          "#SBATCH --cpus-per-task=1          # solves at once in each task (sweep run -j)\n"
+          "#SBATCH --mem-per-cpu=1G\n",
           f);
+    fprintf(f, "#SBATCH --time=04:00:00            # per task, for its points (about %d of them)\n", per_task);
     fprintf(f, "#SBATCH --output=%s/slurm-logs/task-%%A_%%a.out\n", s->dir);
     fputs("set -eu\n", f);
     fputs("exec ", f);

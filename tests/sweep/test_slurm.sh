@@ -120,6 +120,8 @@ if [ -z "$why" ]; then
     done
     ok $([ "$final" = COMPLETED ]; echo $?) "the collect job ran after the array and completed (state $final)"
     [ "$final" = COMPLETED ] || diag <"$tmp/slurmctld.log" 10
+    scontrol show job "$array" 2>/dev/null | grep -q "TimeLimit=04:00:00"
+    ok $? "Slurm read the resource lines of array.sbatch (TimeLimit=04:00:00)"
     tasks_done=$(scontrol show job "$array" 2>/dev/null | grep -c "JobState=COMPLETED")
     ok $([ "$tasks_done" = $tasks ]; echo $?) "all $tasks array tasks completed ($tasks_done)"
     logs=$(grep -l "shard [0-9]/$tasks done" "$tmp/cluster/slurm-logs"/task-*.out 2>/dev/null | wc -l)
