@@ -35,8 +35,9 @@ static tldr_status collect(const pv_ctx *c, const yt_node *map, const char *sect
         if (strlen(path) >= sizeof out->item[0].key || v->len >= sizeof out->item[0].value)
             return pv_fail(c, k->line, k->col, "%s.%s: key or value too long", section, path);
         tldr_problem_option *o = &out->item[out->n++];
-        snprintf(o->key, sizeof o->key, "%s", path);
-        snprintf(o->value, sizeof o->value, "%s", v->text);
+        /* both lengths were checked above; a plain value has no NUL */
+        memcpy(o->key, path, strlen(path) + 1);
+        memcpy(o->value, v->text, v->len + 1);
         o->key_loc = (tldr_src_loc){k->line, k->col};
         o->value_loc = (tldr_src_loc){v->line, v->col};
     }
