@@ -168,7 +168,7 @@ static void scatter_outputs(const cons_data *d, work *wk, int i, int nout, const
 {
     const tldr_cgen_mode *gm = d->gm;
     const int ng = gm->ng, ns = gm->ns, nw = ng + NL + ns, nz = d->nz;
-    int zi[NL];
+    int zi[NL] = {0}; /* read only when i >= 0, where rod_zidx fills it */
     if (i >= 0) rod_zidx(d, i, zi);
     if (H && i >= 0) memset(wk->ZS, 0, sizeof wk->ZS);
     for (int o = 0; o < nout; o++) {
