@@ -1,5 +1,5 @@
-/* A copy of an OCP description (phases, bounds, objective, links, jump maps; not the built layout), so one task
- * description can be transcribed on many meshes: a homotopy step, each mesh of a refinement. */
+/* A copy of an OCP description (phases, bounds, objective, links, jump maps, neighbour products; not the built
+ * layout), so one task description can be transcribed on many meshes: a homotopy step, each mesh of a refinement. */
 #include "ocp/ocp_internal.h"
 
 #include <string.h>
@@ -47,6 +47,10 @@ tldr_status tldr_ocp_copy(const tldr_ocp *src, tldr_ocp **out, tldr_error *err)
         st = tldr_ocp_link(o, src->links[k].to_phase, src->links[k].from_state, src->links[k].to_state, err);
     for (int k = 0; k < src->njumps && st == TLDR_OK; k++)
         st = tldr_ocp_link_map(o, src->jumps[k].to_phase, src->jumps[k].map, err);
+    for (int k = 0; k < src->nnbrs && st == TLDR_OK; k++) {
+        const ocp_neighbour *nb = &src->nbrs[k];
+        st = tldr_ocp_add_neighbour_product(o, nb->phase, nb->var, nb->out, nb->like, err);
+    }
     if (st != TLDR_OK) {
         tldr_ocp_free(o);
         return tldr_error_prefix(err, "ocp copy: ");

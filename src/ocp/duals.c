@@ -32,8 +32,9 @@ tldr_status tldr_ocp_duals_extract(const tldr_ocp *o, const double *lam, const d
         const phase_layout *L = &o->lay[p];
         tldr_phase_duals *pd = &d->phases[p];
         const int np = L->npoints, nz = L->nz, nc = ph->nc, nx = ph->nx, N = ph->intervals;
-        *pd = (tldr_phase_duals){nz, nc, nx, N, np, L->nsets, 0, 0, 0, 0, 0, 0, 0, zl[L->var_T], zu[L->var_T]};
-        size_t total = (size_t)np * (1 + 2 * (size_t)nz + (size_t)nc) + (size_t)N * (L->nsets + 1) * nx + nc;
+        *pd = (tldr_phase_duals){nz, nc, nx, N, np, L->nsets, 0, 0, 0, 0, 0, 0, 0, zl[L->var_T], zu[L->var_T], L->nnbr, 0};
+        size_t total = (size_t)np * (1 + 2 * (size_t)nz + (size_t)nc + 2 * (size_t)L->nnbr) +
+                       (size_t)N * (L->nsets + 1) * nx + nc;
         double *b = calloc(total + 1, sizeof(double));
         if (!b) { tldr_duals_free(d); return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: out of memory (duals)"); }
         pd->sfrac = b; b += np;
@@ -42,8 +43,13 @@ tldr_status tldr_ocp_duals_extract(const tldr_ocp *o, const double *lam, const d
         pd->path = b; b += (size_t)np * nc;
         pd->defect = b; b += (size_t)N * L->nsets * nx;
         pd->mid = b; b += (size_t)N * nx;
-        pd->final = b;
+        pd->final = b; b += nc;
+        pd->nbr = b;
         memcpy(pd->sfrac, L->sfrac, sizeof(double) * (size_t)np);
+        for (int q = 0; q + 1 < np; q++) /* a pair's rows act over its two points: per unit time of that span */
+            for (int r = 0; r < 2 * L->nnbr; r++)
+                pd->nbr[(size_t)q * 2 * L->nnbr + r] =
+                    lam[L->row_nbr0 + q * 2 * L->nnbr + r] / (L->sfrac[q + 1] - L->sfrac[q]);
         for (int q = 0; q < np; q++) {
             const double w = L->beta[q];
             for (int j = 0; j < nz; j++) {
@@ -99,7 +105,7 @@ tldr_status tldr_ocp_duals_guess(const tldr_ocp *o, const tldr_duals *d, double 
         const phase_layout *L = &o->lay[p];
         const tldr_phase_duals *pd = &d->phases[p];
         const int nz = L->nz, nc = ph->nc, nx = ph->nx;
-        if (pd->nz != nz || pd->nc != nc || pd->nsets != L->nsets)
+        if (pd->nz != nz || pd->nc != nc || pd->nsets != L->nsets || pd->nnbr != L->nnbr)
             return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: duals_guess: phase %d has other dimensions", p);
         zl[L->var_T] = pd->zl_T;
         zu[L->var_T] = pd->zu_T;
@@ -118,6 +124,15 @@ tldr_status tldr_ocp_duals_guess(const tldr_ocp *o, const tldr_duals *d, double 
                 lam[L->row_path0 + q * L->npath + jj] =
                     beta * ((1 - w) * pd->path[(size_t)a * nc + c] + w * pd->path[(size_t)b * nc + c]);
             }
+            if (q + 1 == L->npoints) continue;
+            /* the old pair containing the middle of the new one */
+            int ka;
+            double wk;
+            bracket(pd, 0.5 * (L->sfrac[q] + L->sfrac[q + 1]), &ka, &wk);
+            if (ka + 1 >= pd->npoints) ka = pd->npoints - 2;
+            const double span = L->sfrac[q + 1] - L->sfrac[q];
+            for (int r = 0; r < 2 * L->nnbr; r++)
+                lam[L->row_nbr0 + q * 2 * L->nnbr + r] = span * pd->nbr[(size_t)ka * 2 * L->nnbr + r];
         }
         for (int k = 0; k < ph->intervals; k++) {
             const double mid = L->sfrac[L->stride * k] + 0.5 * L->hfrac[k];

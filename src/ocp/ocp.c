@@ -29,7 +29,7 @@ tldr_status tldr_ocp_create(tldr_ocp **out, const tldr_ocp_settings *s, tldr_err
 
 static void free_layout(phase_layout *L)
 {
-    free(L->beta); free(L->hfrac); free(L->sfrac); free(L->path_idx); free(L->final_idx); free(L->mid_idx); free(L->rate_idx); free(L->jmask); free(L->hmask);
+    free(L->beta); free(L->hfrac); free(L->sfrac); free(L->path_idx); free(L->final_idx); free(L->mid_idx); free(L->rate_idx); free(L->nbr_var); free(L->jmask); free(L->hmask);
     free(L->hb_i); free(L->hb_j); free(L->hc_j); free(L->y); free(L->J); free(L->dynw);
     free(L->H); free(L->w); free(L->v); free(L->grad);
     memset(L, 0, sizeof *L);
@@ -53,7 +53,7 @@ void tldr_ocp_free(tldr_ocp *o)
         ocp_jump *j = &o->jumps[k];
         free(j->jmask); free(j->hmask); free(j->hb_i); free(j->hb_j); free(j->y); free(j->J); free(j->H); free(j->w);
     }
-    free(o->phases); free(o->lay); free(o->links);
+    free(o->phases); free(o->lay); free(o->links); free(o->nbrs);
     free(o->x_lo); free(o->x_hi); free(o->g_lo); free(o->g_hi); free(o->x_scale); free(o->g_scale);
     free(o->jac_row); free(o->jac_col); free(o->hess_row); free(o->hess_col); free(o->x_cached);
     free(o);
@@ -138,6 +138,27 @@ tldr_status tldr_ocp_link(tldr_ocp *o, int to_phase, int from_state, int to_stat
         o->cap_links = cap;
     }
     o->links[o->nlinks++] = (ocp_link){to_phase, from_state, to_state};
+    return TLDR_OK;
+}
+
+tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *o, int p, int var, int out, int like, tldr_error *err)
+{
+    if (o->built) return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: cannot add a neighbour product after build");
+    if (p < 0 || p >= o->nphases)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: neighbour product: no phase %d", p);
+    const tldr_phase *ph = &o->phases[p];
+    if (var < 0 || var >= ph->nx + ph->nu || out < 0 || out >= ph->nc || like < 0 || like >= ph->nc)
+        return tldr_error_set(err, TLDR_ERR_INVALID,
+                              "ocp: phase %d: neighbour product of variable %d and output %d (like %d) out of range "
+                              "(%d variables, %d outputs)", p, var, out, like, ph->nx + ph->nu, ph->nc);
+    if (o->nnbrs == o->cap_nbrs) {
+        int cap = o->cap_nbrs ? 2 * o->cap_nbrs : 16;
+        ocp_neighbour *nn = realloc(o->nbrs, sizeof *nn * (size_t)cap);
+        if (!nn) return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: out of memory");
+        o->nbrs = nn;
+        o->cap_nbrs = cap;
+    }
+    o->nbrs[o->nnbrs++] = (ocp_neighbour){p, var, out, like};
     return TLDR_OK;
 }
 
@@ -329,6 +350,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->final_idx = malloc(sizeof(int) * (size_t)(ph->nc + 1));
     L->mid_idx = malloc(sizeof(int) * (size_t)(ph->nx + 1));
     L->rate_idx = malloc(sizeof(int) * (size_t)(ph->nu + 1));
+    L->nbr_var = malloc(sizeof(int) * (3 * (size_t)o->nnbrs + 1)); /* nbr_out and nbr_like follow in the block */
     L->y = malloc(sizeof(double) * np * ny);
     L->J = malloc(sizeof(double) * np * ny * nz);
     L->dynw = malloc(sizeof(double) * np * (size_t)ph->nx);
@@ -336,7 +358,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->w = malloc(sizeof(double) * ny);
     L->v = malloc(sizeof(double) * nz);
     L->grad = malloc(sizeof(double) * nz);
-    if (!L->beta || !L->sfrac || !L->hfrac || !L->jmask || !L->hmask || !L->path_idx || !L->final_idx || !L->mid_idx || !L->rate_idx || !L->y || !L->J || !L->dynw ||
+    if (!L->beta || !L->sfrac || !L->hfrac || !L->jmask || !L->hmask || !L->path_idx || !L->final_idx || !L->mid_idx || !L->rate_idx || !L->nbr_var || !L->y || !L->J || !L->dynw ||
         !L->H || !L->w || !L->v || !L->grad)
         return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: phase %d: out of memory (%zu points, nz %zu)", p, np, nz);
     set_mesh_tables(L, o->settings.transcription, ph->intervals, ph->mesh);
@@ -355,6 +377,17 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
         for (int i = 0; i < ph->nx; i++)
             if (isfinite(ph->x_lo[i]) || isfinite(ph->x_hi[i])) L->mid_idx[L->nmid++] = i;
     L->midset[0] = (defect_set){{1, 0, 0}, {0.5, 0, 0}}; /* the Bernstein control point x_a + (h/2) f_a */
+    L->nbr_out = L->nbr_var + o->nnbrs;
+    L->nbr_like = L->nbr_out + o->nnbrs;
+    L->nnbr = 0;
+    for (int k = 0; k < o->nnbrs; k++) {
+        const ocp_neighbour *nb = &o->nbrs[k];
+        if (nb->phase != p || !(isfinite(ph->c_lo[nb->like]) || isfinite(ph->c_hi[nb->like]))) continue;
+        L->nbr_var[L->nnbr] = nb->var;
+        L->nbr_out[L->nnbr] = nb->out;
+        L->nbr_like[L->nnbr] = nb->like;
+        L->nnbr++;
+    }
     tldr_status st = build_hessian_pattern(ph, L, err);
     if (st != TLDR_OK) return st;
     L->var_T = (*var)++;
@@ -368,6 +401,8 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     *row += L->nfinal;
     L->row_mid0 = *row;
     *row += ph->intervals * TLDR_OCP_NSUB * L->nmid;
+    L->row_nbr0 = *row;
+    *row += (L->npoints - 1) * L->nnbr * 2;
     return TLDR_OK;
 }
 
@@ -519,6 +554,13 @@ void tldr_ocp_refresh_bounds(tldr_ocp *o)
                 o->g_hi[r] = ph->x_hi[i];
                 o->g_scale[r] = o->x_scale[L->var_z0 + i];
             }
+        for (int r = L->row_nbr0; r < L->row_nbr0 + (L->npoints - 1) * L->nnbr * 2; r++) {
+            const int c = L->nbr_like[((r - L->row_nbr0) / 2) % L->nnbr];
+            o->g_lo[r] = ph->c_lo[c];
+            o->g_hi[r] = ph->c_hi[c];
+            double b[2] = {ph->c_lo[c], ph->c_hi[c]};
+            o->g_scale[r] = auto_scale(ph->c_scale[c], b, 2);
+        }
         for (int j = 0; j < L->nfinal; j++) {
             int r = L->row_final0 + j, c = L->final_idx[j];
             o->g_lo[r] = ph->cf_lo[c];

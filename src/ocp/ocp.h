@@ -92,8 +92,20 @@ tldr_status tldr_ocp_link_all(tldr_ocp *ocp, int to_phase, tldr_error *err);
  * ocp); its exact derivatives enter the Jacobian and Hessian like a model's. */
 tldr_status tldr_ocp_link_map(tldr_ocp *ocp, int to_phase, const tldr_model *map, tldr_error *err);
 
+/* A complementarity across neighbouring points of phase p (before build): for every two consecutive collocation
+ * points q, q+1 of the phase, the rows
+ *     z_{q+1}[var] c_q[out]   and   z_q[var] c_{q+1}[out]
+ * (z = (x, u) of a point, c its outputs), each bounded and scaled like output `like` at every refresh (so a homotopy
+ * on that output's bound moves them with it). Rows exist when `like` has a finite bound at build time.
+ * Why: a path complementarity such as lambda gap <= eps holds at the points, but between two points the transcription
+ * interpolates lambda and gap separately, so a force can rise over a whole interval towards a point where the gap
+ * has just closed. With the neighbour rows as well, lambda is nonzero at a point only if the gap is zero at both of
+ * its neighbours: contact forces change only over intervals that are in contact throughout. */
+tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *ocp, int p, int var, int out, int like, tldr_error *err);
+
 /* A new, unbuilt ocp with the same description as src (built or not): settings, phases with every bound, scale,
- * weight, guess and mesh, links and jump maps (models and maps stay borrowed). Free with tldr_ocp_free. */
+ * weight, guess and mesh, links, jump maps and neighbour products (models and maps stay borrowed). Free with
+ * tldr_ocp_free. */
 tldr_status tldr_ocp_copy(const tldr_ocp *src, tldr_ocp **out, tldr_error *err);
 
 /* Read-only access to phase p of any ocp (NULL when out of range). */
@@ -175,6 +187,8 @@ typedef struct tldr_phase_duals {
     double *mid;                  /* intervals * nx (0 for a state without bounds) */
     double *final;                /* nc */
     double zl_T, zu_T;            /* the duration's bound multipliers */
+    int nnbr;                     /* neighbour products of the phase */
+    double *nbr;                  /* npoints * 2 * nnbr: both rows of the pair (q, q+1) at point q, per unit time */
 } tldr_phase_duals;
 
 typedef struct tldr_duals {
@@ -214,7 +228,7 @@ tldr_status tldr_ocp_check_between(tldr_ocp *ocp, const tldr_solution *sol, int 
 
 /* The n worst-violated constraints at NLP point x (n values, e.g. a failed solve's last iterate), each relative to
  * its NLP scale: variable bounds and boundary conditions, the dynamics (defects), path outputs, final outputs,
- * Bernstein rows, links and jumps; one entry per kind of row and variable (its worst point), worst first, into
+ * Bernstein rows, neighbour products, links and jumps; one entry per kind of row and variable (its worst point), worst first, into
  * list[0 .. *count). */
 tldr_status tldr_ocp_worst_violations(tldr_ocp *ocp, const double *x, int n, tldr_ocp_violation *list, int *count,
                                       tldr_error *err);

@@ -33,6 +33,10 @@ typedef struct phase_layout {
     int nmid, *mid_idx;        /* bounded states */
     defect_set midset[TLDR_OCP_NSUB]; /* alpha = (1, 0), gamma = (1/2, 0) (times hfrac_k) */
     int row_mid0;              /* interval k, sub-point m, bounded state j at row_mid0 + (k * NSUB + m) * nmid + j */
+    /* neighbour products (tldr_ocp_add_neighbour_product): pair (q, q+1), product j, side s (0: z_{q+1}[var] c_q[out],
+     * 1: z_q[var] c_{q+1}[out]) at row_nbr0 + (q * nnbr + j) * 2 + s */
+    int nnbr, *nbr_var, *nbr_out, *nbr_like;
+    int row_nbr0;
     unsigned char *jmask, *hmask; /* model masks */
     int nhb, *hb_i, *hb_j;     /* Hessian block pattern within a point (lower triangle, i >= j) */
     int nhc, *hc_j;            /* z columns coupled with T in the Hessian */
@@ -44,6 +48,10 @@ typedef struct phase_layout {
 typedef struct ocp_link {
     int to_phase, from_state, to_state;
 } ocp_link;
+
+typedef struct ocp_neighbour {
+    int phase, var, out, like;
+} ocp_neighbour;
 
 /* A jump map between phases: rows x_next(start)[i] - J_i(x_prev(end)), i < nx. */
 typedef struct ocp_jump {
@@ -62,6 +70,8 @@ struct tldr_ocp {
     phase_layout *lay;
     int nlinks, cap_links;
     ocp_link *links;
+    int nnbrs, cap_nbrs;
+    ocp_neighbour *nbrs;
     int njumps;
     ocp_jump jumps[8];
     int built;

@@ -185,6 +185,12 @@ static tldr_status eval_g(void *ctx, const double *x, int new_x, double *g, tldr
                     }
                     g[L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + j] = v;
                 }
+        for (int q = 0; q + 1 < L->npoints; q++)
+            for (int j = 0; j < L->nnbr; j++) {
+                const int v = L->nbr_var[j], c = nx + L->nbr_out[j], r = L->row_nbr0 + (q * L->nnbr + j) * 2;
+                g[r] = point_z(o, L, x, q + 1)[v] * L->y[(size_t)q * L->ny + c];
+                g[r + 1] = point_z(o, L, x, q)[v] * L->y[(size_t)(q + 1) * L->ny + c];
+            }
     }
     for (int k = 0; k < o->nlinks; k++) {
         const ocp_link *lk = &o->links[k];
@@ -273,6 +279,19 @@ void tldr_ocp_jac_walk(tldr_ocp *o, const double *x, int *row, int *col, double 
                     n += emit_linear_dyn_row(L, &L->midset[m], 2, k, 1, L->mid_idx[jj],
                                              L->row_mid0 + (k * TLDR_OCP_NSUB + m) * L->nmid + jj, T,
                                              row ? row + n : NULL, col ? col + n : NULL, values ? values + n : NULL);
+        /* neighbour products: the variable's column at one point, the output's at the other */
+        for (int q = 0; q + 1 < L->npoints; q++)
+            for (int jj = 0; jj < L->nnbr; jj++)
+                for (int side = 0; side < 2; side++) {
+                    const int r = L->row_nbr0 + (q * L->nnbr + jj) * 2 + side, v = L->nbr_var[jj];
+                    const int out = nx + L->nbr_out[jj], qv = side ? q : q + 1, qc = side ? q + 1 : q;
+                    const double zv = values ? x[L->var_z0 + (size_t)qv * nz + v] : 0;
+                    EMIT(r, L->var_z0 + qv * nz + v, values ? L->y[(size_t)qc * L->ny + out] : 0);
+                    const unsigned char *mrow = L->jmask + (size_t)out * nz;
+                    const double *Jrow = values ? L->J + ((size_t)qc * L->ny + out) * nz : NULL;
+                    for (int j = 0; j < nz; j++)
+                        if (mrow[j]) EMIT(r, L->var_z0 + qc * nz + j, values ? zv * Jrow[j] : 0);
+                }
     }
     for (int k = 0; k < o->nlinks; k++) {
         const ocp_link *lk = &o->links[k];
@@ -332,6 +351,22 @@ void tldr_ocp_hess_structure(const tldr_ocp *o, int *row, int *col, int *count)
                     row[n + 2] = b;
                     col[n + 2] = a;
                 }
+        /* neighbour products: (variable at one point, output's columns at the other); point q+1 is the row */
+        const tldr_phase *ph = &o->phases[p];
+        for (int q = 0; q + 1 < L->npoints; q++)
+            for (int jj = 0; jj < L->nnbr; jj++) {
+                const unsigned char *mrow = L->jmask + (size_t)(ph->nx + L->nbr_out[jj]) * L->nz;
+                const int a = L->var_z0 + q * L->nz, b = a + L->nz, v = L->nbr_var[jj];
+                for (int side = 0; side < 2; side++)
+                    for (int j = 0; j < L->nz; j++)
+                        if (mrow[j]) {
+                            if (row) {
+                                row[n] = side ? b + j : b + v;
+                                col[n] = side ? a + v : a + j;
+                            }
+                            n++;
+                        }
+            }
     }
     for (int k = 0; k < o->njumps; k++) { /* may repeat entries of the block above: Ipopt sums duplicates */
         const ocp_jump *j = &o->jumps[k];
@@ -359,6 +394,12 @@ static tldr_status point_hessian(const tldr_ocp *o, int p, const tldr_phase *ph,
     for (int jj = 0; jj < L->npath; jj++) L->w[nx + L->path_idx[jj]] += lambda[L->row_path0 + q * L->npath + jj];
     if (q == L->npoints - 1)
         for (int jj = 0; jj < L->nfinal; jj++) L->w[nx + L->final_idx[jj]] += lambda[L->row_final0 + jj];
+    for (int jj = 0; jj < L->nnbr; jj++) { /* the output's curvature, weighted by the neighbour's variable */
+        const int v = L->nbr_var[jj], c = nx + L->nbr_out[jj];
+        if (q + 1 < L->npoints)
+            L->w[c] += lambda[L->row_nbr0 + (q * L->nnbr + jj) * 2] * point_z(o, L, x, q + 1)[v];
+        if (q > 0) L->w[c] += lambda[L->row_nbr0 + ((q - 1) * L->nnbr + jj) * 2 + 1] * point_z(o, L, x, q - 1)[v];
+    }
     tldr_status st = ph->model->ops->hess(ph->model, z, z + nx, L->w, L->H, err);
     if (st != TLDR_OK) return tldr_error_prefix(err, "phase %d, point %d: Hessian: ", p, q);
     if (lag) {
@@ -431,6 +472,17 @@ static tldr_status eval_h(void *ctx, const double *x, int new_x, double sigma, c
                 values[n++] = c;
                 values[n++] = c;
                 values[n++] = -c;
+            }
+        for (int q = 0; q + 1 < L->npoints; q++)
+            for (int jj = 0; jj < L->nnbr; jj++) {
+                const int out = nx + L->nbr_out[jj];
+                const unsigned char *mrow = L->jmask + (size_t)out * nz;
+                for (int side = 0; side < 2; side++) {
+                    const double mu = lambda[L->row_nbr0 + (q * L->nnbr + jj) * 2 + side];
+                    const double *Jrow = L->J + ((size_t)(side ? q + 1 : q) * L->ny + out) * nz;
+                    for (int j = 0; j < nz; j++)
+                        if (mrow[j]) values[n++] = mu * Jrow[j];
+                }
             }
     }
     for (int k = 0; k < o->njumps; k++) {

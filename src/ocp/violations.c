@@ -100,6 +100,14 @@ tldr_status tldr_ocp_worst_violations(tldr_ocp *o, const double *x, int n, tldr_
             consider(list, n, count, e, p, k, t0 + T * (L->sfrac[k * L->stride] + 0.5 * L->hfrac[k]),
                      "state %s between the points", m->ops->var_info(m, TLDR_VAR_STATE, L->mid_idx[r % L->nmid]).name, "");
         }
+        for (int r = 0; r < (L->npoints - 1) * L->nnbr * 2; r++) {
+            const int row = L->row_nbr0 + r, q = r / (2 * L->nnbr), j = (r / 2) % L->nnbr;
+            const double e = excess(g[row], o->g_lo[row], o->g_hi[row]) / o->g_scale[row];
+            const int v = L->nbr_var[j], is_u = v >= ph->nx;
+            const char *vn = m->ops->var_info(m, is_u ? TLDR_VAR_CONTROL : TLDR_VAR_STATE, is_u ? v - ph->nx : v).name;
+            consider(list, n, count, e, p, -1, t0 + T * L->sfrac[q + 1 - r % 2], "%s next to a point of %s (their product)", vn,
+                     m->ops->var_info(m, TLDR_VAR_OUTPUT, L->nbr_out[j]).name);
+        }
         t0 += T;
     }
     for (int row = o->row_link0; row < o->m; row++) {

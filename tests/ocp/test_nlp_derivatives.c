@@ -1,8 +1,9 @@
 /* The transcription's exact derivatives against central finite differences of the NLP itself, at random points:
  * constraint Jacobian (from eval_g), objective gradient (from eval_f) and Lagrangian Hessian (from the gradient and
  * Jacobian). Covers both transcriptions, two linked phases with free durations, Lagrange terms on states,
- * controls and nonlinear outputs (linear and quadratic weights), path rows, final-point rows and the trapezoid's
- * midpoint-interpolant state bounds.
+ * controls and nonlinear outputs (linear and quadratic weights), path rows, final-point rows, the trapezoid's
+ * midpoint-interpolant state bounds and neighbour products (a control and a state times a nonlinear output at the
+ * next and previous points).
  * Entries outside the declared sparsity must vanish in the finite differences. */
 #include <math.h>
 #include <stdio.h>
@@ -126,6 +127,13 @@ static void run(tldr_transcription tr)
     b->lag_quad[0] = 0.5;                    /* state p, quadratic */
     b->cf_lo[0] = -1; b->cf_hi[0] = 1;       /* final-point row */
     tldr_ocp_link_all(o, 1, &err);
+    tap_ok(tldr_ocp_add_neighbour_product(o, 0, 2, 0, 0, &err) == TLDR_OK &&  /* u times (a v) */
+               tldr_ocp_add_neighbour_product(o, 0, 1, 0, 0, &err) == TLDR_OK, /* v times (a v) */
+           "%s: neighbour products added (%s)", name, err.msg);
+    tap_ok(tldr_ocp_add_neighbour_product(o, 0, 3, 0, 0, &err) == TLDR_ERR_INVALID &&
+               tldr_ocp_add_neighbour_product(o, 2, 0, 0, 0, &err) == TLDR_ERR_INVALID,
+           "%s: a neighbour product out of range is refused: %s", name, err.msg);
+    err.msg[0] = 0;
     /* a third problem: two phases joined by a nonlinear jump map instead of continuity */
     tldr_model jm;
     toy_jump_map(&jm, &err);
@@ -152,6 +160,46 @@ static void run(tldr_transcription tr)
     tap_ok(tldr_ocp_build(o, &err) == TLDR_OK && tldr_ocp_build(o2, &err) == TLDR_OK && tldr_ocp_build(o3, &err) == TLDR_OK,
            "%s: build (%s)", name, err.msg);
     tldr_nlp nlp;
+    { /* the rows: 2 products x 2 sides per pair of consecutive points of phase a; a copy keeps them */
+        tldr_ocp *cp = NULL;
+        tldr_nlp with, copied;
+        tldr_ocp_nlp(o, &with, &err);
+        const int pairs = tr == TLDR_TRAPEZOID ? 4 : 8;
+        int m_with = with.m, m_copy = -1, m_without = -1;
+        if (tldr_ocp_copy(o, &cp, &err) == TLDR_OK && tldr_ocp_build(cp, &err) == TLDR_OK &&
+            tldr_ocp_nlp(cp, &copied, &err) == TLDR_OK)
+            m_copy = copied.m;
+        tldr_ocp_free(cp);
+        /* the same problem with the bound of the `like` output removed: no rows */
+        if (tldr_ocp_copy(o, &cp, &err) == TLDR_OK) {
+            tldr_ocp_phase(cp, 0)->c_lo[0] = -INFINITY;
+            tldr_ocp_phase(cp, 0)->c_hi[0] = INFINITY;
+            if (tldr_ocp_build(cp, &err) == TLDR_OK && tldr_ocp_nlp(cp, &copied, &err) == TLDR_OK)
+                m_without = copied.m;
+        }
+        tldr_ocp_free(cp);
+        tap_ok(m_copy == m_with && m_with - m_without == 4 * pairs + (pairs + 1), /* and the output's path rows */
+               "%s: neighbour rows: %d constraints with, %d in the copy, %d without the like-output's bound", name,
+               m_with, m_copy, m_without);
+        /* multipliers through tldr_duals and back on the same mesh: every row, the neighbour rows included */
+        double *lam = malloc(sizeof(double) * (size_t)with.m), *zl = malloc(sizeof(double) * (size_t)with.n);
+        double *zu = malloc(sizeof(double) * (size_t)with.n), *lam2 = calloc((size_t)with.m, sizeof(double));
+        double *zl2 = calloc((size_t)with.n, sizeof(double)), *zu2 = calloc((size_t)with.n, sizeof(double));
+        for (int r = 0; r < with.m; r++) lam[r] = urand(-1, 1);
+        for (int i = 0; i < with.n; i++) zl[i] = urand(0, 1), zu[i] = urand(0, 1);
+        tldr_duals d;
+        double worst = INFINITY;
+        if (tldr_ocp_duals_extract(o, lam, zl, zu, &d, &err) == TLDR_OK) {
+            if (tldr_ocp_duals_guess(o, &d, lam2, zl2, zu2, &err) == TLDR_OK) {
+                worst = 0;
+                for (int r = 0; r < with.m; r++) worst = fmax(worst, fabs(lam2[r] - lam[r]));
+            }
+            tldr_duals_free(&d);
+        }
+        tap_ok(worst < 1e-12, "%s: multipliers of every row survive extract + guess on the same mesh (worst %.1e; %s)",
+               name, worst, err.msg);
+        free(lam); free(zl); free(zu); free(lam2); free(zl2); free(zu2);
+    }
     const tldr_ocp *which[3] = {o, o2, o3};
     const char *what[3] = {"two linked double-integrator phases (one on a non-uniform mesh)",
                            "brachistochrone (non-uniform mesh)", "two phases with a jump map"};
