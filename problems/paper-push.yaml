@@ -1,4 +1,4 @@
-# Roll the seed paper's robot half a radian forward with its own (corrected) equations, in minimum time:
+# Roll the paper's (Zevering et al., 2024) robot half a radian forward with its own (corrected) equations, in minimum time:
 # the paper-faithful model (src/model/paper_model.h), a comparison model that keeps the paper's errata E3, E4, E9
 # and E11 (errata E5-E8 corrected; `model: paper` uses the equations exactly as printed).
 # Which rod pushes when is decided by the optimiser (F_i gap_i <= eps m g r_m, homotopy on eps).

@@ -15,7 +15,7 @@ typedef enum tldr_task_type {
 typedef enum tldr_model_kind {
     TLDR_MODEL_IDEAL_PUSH = 0, /* sphere rolling without slip, horizontal force at the centre */
     TLDR_MODEL_CONSISTENT = 1, /* planar rigid body with K telescopic rods and contact forces (docs/model-consistent.md) */
-    TLDR_MODEL_PAPER = 2,      /* the seed paper's equations as printed (docs/models.md), for comparison only */
+    TLDR_MODEL_PAPER = 2,      /* the paper's (Zevering et al., 2024) equations as printed (docs/models.md), for comparison only */
     TLDR_MODEL_PAPER_CORRECTED = 3 /* the paper's equations with errata E5-E8 corrected, for comparison only */
 } tldr_model_kind;
 

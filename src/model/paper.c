@@ -1,4 +1,4 @@
-/* paper.c — the seed paper's equations, printed and corrected (see paper.h and docs/models.md). */
+/* paper.c — the paper's (Zevering et al., 2024) equations, printed and corrected (see paper.h and docs/models.md). */
 #include "model/paper.h"
 
 #include <math.h>

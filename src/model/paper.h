@@ -1,4 +1,4 @@
-/* The seed paper's equations ("Dynamics of spherical telescopic linear driven rotation robots",
+/* The paper's (Zevering et al., 2024) equations ("Dynamics of spherical telescopic linear driven rotation robots",
  * shared/seeds/tldr-dynamics-paper.tex), one C function per equation, named after the paper's label.
  * Unlabelled equations are numbered (u-n) in the order of docs/model.md §1; docs/models.md lists all of them.
  *

@@ -1,4 +1,4 @@
-/* The paper-faithful model (docs/model.md §4.7, docs/models.md "Paper-faithful model for the optimiser"): the seed
+/* The paper-faithful model (docs/model.md §4.7, docs/models.md "Paper-faithful model for the optimiser"): Zevering et al.
  * paper's accelerations (src/model/paper.h) packed as a tldr_model, so the optimiser can solve a roll with the
  * paper's equations and compare with the consistent model (src/model/consistent.h). It is a comparison model: it
  * inherits the paper's errata (E3, E4, E9, E11 in both variants; E5–E8 only in the printed one).

@@ -1,5 +1,5 @@
 /* Task `roll` with the paper-faithful model (src/model/paper_model.h), printed or corrected: a comparison roll that
- * uses the seed paper's equations, errata and all (docs/models.md "Paper-faithful model for the optimiser").
+ * uses the paper's (Zevering et al., 2024) equations, errata and all (docs/models.md "Paper-faithful model for the optimiser").
  *
  * As in the consistent rod roll (build_roll_rods.c) the optimiser decides which rod pushes when:
  *   F_i >= 0, gap_i >= 0, F_i gap_i <= eps m g r_m                (relaxed complementarity, homotopy on eps)
