@@ -82,7 +82,7 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
         rec->iterations = tried.iterations; /* the failed attempt's effort counts */
         rec->solve_seconds = tried.solve_seconds;
         tldr_findings_warn(&res->findings, "from the task's constructed start the solve did not converge (%.200s); "
-                                          "solved from the straight-line start", gerr.msg);
+                                          "retried from the straight-line start", gerr.msg);
     }
     return tldr_pipeline_homotopy(t, 0, &cold, ss, &res->final, rec, err);
 }
