@@ -2,6 +2,7 @@
  *
  * Every rod may touch the ground; which one pushes when is decided by the optimiser through
  *   lambda_i >= 0, gap_i >= 0, lambda_i gap_i <= eps M g r                 (relaxed complementarity, homotopy on eps)
+ *   lambda_i(q) gap_i(q +- 1) <= eps M g r                                 (the same with the neighbouring points)
  *   T_i = mu_t lambda_i, lambda_i vt_i <= eps M g v_max                    (tip friction, see below)
  *   |F_i| <= max_force, 0 <= l_i <= stroke, |ldot_i| <= max_speed, |ldd_i| <= max_accel, N_s >= 0,
  *   |T_s| <= mu_s N_s.
@@ -52,6 +53,7 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
     if ((st = tldr_task_add_phase(t, m, "roll", TLDR_SUPPORT_ROLL, p->transcription.intervals, &ph, err)) != TLDR_OK)
         return st;
     if ((st = tldr_rod_phase_constraints(p, &cp, TLDR_SUPPORT_ROLL, t, 0, ph, m, err)) != TLDR_OK) return st;
+    if (!p->task.leverage_only && (st = tldr_rod_neighbour_contacts(&cp, t, 0, ph, m, err)) != TLDR_OK) return st;
     t->target_roll_rad = target;
 
     /* from rest, rods retracted, to the target roll (at rest if asked) */

@@ -142,11 +142,6 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         ph->c_hi[lg] = 1.0; /* set per homotopy step */
         ph->c_scale[lg] = Mg * r;
         if ((st = tldr_task_add_relaxed(t, phase, lg, Mg * r, err)) != TLDR_OK) return st;
-        /* and lambda_i at a point times gap_i at each neighbour, bounded like lamgap_i: a rod's force changes only
-         * over intervals whose tip is on the ground at both ends (ocp.h tldr_ocp_add_neighbour_product) */
-        st = tldr_ocp_add_neighbour_product(t->spec, phase, ph->nx + tldr_consistent_iu_lambda(K, i), g, lg,
-                                            err);
-        if (st != TLDR_OK) return st;
         /* lambda_i vt_i <= eps keeps the friction law T = +mu_t lambda on the side where it holds (a pushing tip
          * slides backward or sticks). Without tip friction (mu_t = 0, T = 0) the sliding direction does not matter,
          * and the product would only add a complementarity the optimiser must respect for nothing. */
@@ -182,6 +177,18 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
     }
     ph->duration_scale_s = 10.0; /* for a free duration */
     return st;
+}
+
+tldr_status tldr_rod_neighbour_contacts(const tldr_consistent_params *cp, tldr_task *t, int phase,
+                                        const tldr_phase *ph, const tldr_model *m, tldr_error *err)
+{
+    for (int i = 0; i < cp->K; i++) {
+        const int g = tldr_task_out(m, "gap_%d", i), lg = tldr_task_out(m, "lamgap_%d", i);
+        tldr_status st = tldr_ocp_add_neighbour_product(t->spec, phase, ph->nx + tldr_consistent_iu_lambda(cp->K, i),
+                                                        g, lg, err);
+        if (st != TLDR_OK) return st;
+    }
+    return TLDR_OK;
 }
 
 void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,

@@ -26,6 +26,13 @@ void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph
 tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consistent_params *cp, tldr_support_mode mode,
                                        tldr_task *t, int phase, tldr_phase *ph, const tldr_model *m, tldr_error *err);
 
+/* lambda_i at a point times gap_i at each neighbouring point, bounded like lamgap_i (ocp.h
+ * tldr_ocp_add_neighbour_product): a rod's force changes only over intervals whose tip is on the ground at both
+ * ends, so the interpolated force never rises before a touch-down or after a lift-off. Rolls use it; climbs do not
+ * yet: with these rows the shipped climb's homotopy ends locally infeasible at eps = 1e-3 (docs/ocp.md 5e). */
+tldr_status tldr_rod_neighbour_contacts(const tldr_consistent_params *cp, tldr_task *t, int phase,
+                                        const tldr_phase *ph, const tldr_model *m, tldr_error *err);
+
 /* The sphere on flat ground: it carries at least limits.min_shell_force of the weight (no lift-off, with a
  * margin) and stays inside its friction cone (with limits.friction_margin). */
 void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
