@@ -52,6 +52,24 @@ typedef struct tldr_src_loc {
     int line, col;
 } tldr_src_loc;
 
+/* One entry of solver.ipopt (an Ipopt option by name; docs/problem-format.md). The kinds number like the solver
+ * layer's tldr_ipopt_kind; the io layer only reads the YAML, the solver layer checks the option against Ipopt. */
+#define TLDR_MAX_IPOPT_OPTIONS 32
+typedef enum tldr_ipopt_value_kind {
+    TLDR_IPOPT_VALUE_STRING = 0,  /* a word or quoted text; YAML true/false become "yes"/"no" */
+    TLDR_IPOPT_VALUE_INTEGER = 1, /* a plain decimal integer */
+    TLDR_IPOPT_VALUE_NUMBER = 2   /* a plain decimal number with a fraction or exponent */
+} tldr_ipopt_value_kind;
+
+typedef struct tldr_problem_ipopt_option {
+    char name[64];
+    tldr_ipopt_value_kind kind;
+    char text[256]; /* STRING */
+    long integer;   /* INTEGER */
+    double number;  /* NUMBER */
+    tldr_src_loc loc; /* the value's position, for FILE:LINE:COL when the solver layer refuses it */
+} tldr_problem_ipopt_option;
+
 typedef struct tldr_problem {
     char source_path[4096]; /* the file it came from ("<string>" for parsed text) */
     char name[128];         /* results/<name>/; [A-Za-z0-9._-], default: file basename without extension */
@@ -154,6 +172,8 @@ typedef struct tldr_problem {
         double max_cpu_time_s;      /* solver.max_cpu_time, default 600, > 0 */
         tldr_hessian_kind hessian;  /* solver.hessian: exact (default) | limited-memory */
         int derivative_test;        /* solver.derivative_test: false (default) | true (Ipopt second-order test) */
+        int n_ipopt;                /* solver.ipopt: extra Ipopt options in file order (io/problem_ipopt.c) */
+        tldr_problem_ipopt_option ipopt[TLDR_MAX_IPOPT_OPTIONS];
     } solver;
 } tldr_problem;
 

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/problem_ipopt.h"
 #include "io/problem_names.h"
 #include "io/problem_values.h"
 #include "io/scalar.h"
@@ -282,7 +283,7 @@ static tldr_status load_transcription(const pv_ctx *c, const yt_node *key, const
 static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
     static const char *const keys[] = {"tol", "max_iter", "print_level", "max_cpu_time", "hessian",
-                                       "derivative_test", "linear_solver"};
+                                       "derivative_test", "linear_solver", "ipopt"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "solver", keys, COUNT(keys)));
@@ -301,6 +302,7 @@ static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_nod
             p->solver.hessian = (tldr_hessian_kind)hessian;
             break;
         case 5: TRY(pv_bool(c, kn, v, path, &p->solver.derivative_test)); break;
+        case 7: TRY(pv_ipopt_options(c, kn, v, path, p)); break;
         default: {
             int only_mumps;
             TRY(pv_enum(c, kn, v, path, &tldr_linear_solver_names, NULL, &only_mumps));

@@ -44,6 +44,7 @@ tldr_status tldr_solver_homotopy_duals(const double *params, int nsteps, tldr_ho
         st = tldr_solver_solve(&nlp, &ws, x, lam, zl, zu, &res->last, err);
         res->total_iterations += res->last.iterations;
         res->total_seconds += res->last.solve_seconds;
+        tldr_solver_timing_add(&res->total_timing, &res->last.timing);
         res->iterations[k] = res->last.iterations;
         res->objective[k] = res->last.objective;
         res->param[k] = params[k];

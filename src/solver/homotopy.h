@@ -17,7 +17,8 @@ typedef struct tldr_homotopy_result {
     double objective[TLDR_HOMOTOPY_MAX_STEPS];  /* objective per step */
     double param[TLDR_HOMOTOPY_MAX_STEPS];
     int total_iterations;
-    double total_seconds;
+    double total_seconds;                       /* wall time of all steps' IpoptSolve */
+    tldr_solver_timing total_timing;            /* CPU time of all steps (solver.h) */
     tldr_solver_result last;                    /* result of the last step attempted */
 } tldr_homotopy_result;
 

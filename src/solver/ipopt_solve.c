@@ -19,7 +19,38 @@ typedef struct solve_ctx {
     int cb_failed;
     int iterations;
     double inf_pr, inf_du;
+    tldr_solver_timing timing;
 } solve_ctx;
+
+static double cpu_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Accumulates one callback's CPU time and count (per callback kind). */
+static void charge(double t0, double *seconds, int *count)
+{
+    *seconds += cpu_seconds() - t0;
+    (*count)++;
+}
+
+void tldr_solver_timing_add(tldr_solver_timing *a, const tldr_solver_timing *b)
+{
+    a->solve_cpu_s += b->solve_cpu_s;
+    a->callbacks_cpu_s += b->callbacks_cpu_s;
+    a->f_cpu_s += b->f_cpu_s;
+    a->grad_f_cpu_s += b->grad_f_cpu_s;
+    a->g_cpu_s += b->g_cpu_s;
+    a->jac_g_cpu_s += b->jac_g_cpu_s;
+    a->hess_cpu_s += b->hess_cpu_s;
+    a->f_evals += b->f_evals;
+    a->grad_f_evals += b->grad_f_evals;
+    a->g_evals += b->g_evals;
+    a->jac_g_evals += b->jac_g_evals;
+    a->hess_evals += b->hess_evals;
+}
 
 void tldr_solver_settings_default(tldr_solver_settings *s)
 {
@@ -74,7 +105,10 @@ static Bool cb_f(Index n, Number *x, Bool new_x, Number *obj, UserDataPtr ud)
     (void)n;
     solve_ctx *c = ud;
     tldr_error e;
-    if (c->nlp->ops->eval_f(c->nlp->ctx, x, new_x, obj, &e) != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
+    const double t0 = cpu_seconds();
+    const tldr_status st = c->nlp->ops->eval_f(c->nlp->ctx, x, new_x, obj, &e);
+    charge(t0, &c->timing.f_cpu_s, &c->timing.f_evals);
+    if (st != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
     return TRUE;
 }
 
@@ -83,7 +117,10 @@ static Bool cb_grad_f(Index n, Number *x, Bool new_x, Number *grad, UserDataPtr 
     (void)n;
     solve_ctx *c = ud;
     tldr_error e;
-    if (c->nlp->ops->eval_grad_f(c->nlp->ctx, x, new_x, grad, &e) != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
+    const double t0 = cpu_seconds();
+    const tldr_status st = c->nlp->ops->eval_grad_f(c->nlp->ctx, x, new_x, grad, &e);
+    charge(t0, &c->timing.grad_f_cpu_s, &c->timing.grad_f_evals);
+    if (st != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
     return TRUE;
 }
 
@@ -93,7 +130,10 @@ static Bool cb_g(Index n, Number *x, Bool new_x, Index m, Number *g, UserDataPtr
     solve_ctx *c = ud;
     if (m == 0) return TRUE;
     tldr_error e;
-    if (c->nlp->ops->eval_g(c->nlp->ctx, x, new_x, g, &e) != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
+    const double t0 = cpu_seconds();
+    const tldr_status st = c->nlp->ops->eval_g(c->nlp->ctx, x, new_x, g, &e);
+    charge(t0, &c->timing.g_cpu_s, &c->timing.g_evals);
+    if (st != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
     return TRUE;
 }
 
@@ -109,7 +149,10 @@ static Bool cb_jac_g(Index n, Number *x, Bool new_x, Index m, Index nele, Index 
     }
     if (nele == 0) return TRUE;
     tldr_error e;
-    if (c->nlp->ops->eval_jac_g(c->nlp->ctx, x, new_x, values, &e) != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
+    const double t0 = cpu_seconds();
+    const tldr_status st = c->nlp->ops->eval_jac_g(c->nlp->ctx, x, new_x, values, &e);
+    charge(t0, &c->timing.jac_g_cpu_s, &c->timing.jac_g_evals);
+    if (st != TLDR_OK) { note_cb_error(c, &e); return FALSE; }
     return TRUE;
 }
 
@@ -124,7 +167,10 @@ static Bool cb_h(Index n, Number *x, Bool new_x, Number sigma, Index m, Number *
         return TRUE;
     }
     tldr_error e;
-    if (c->nlp->ops->eval_h(c->nlp->ctx, x, new_x, sigma, lambda, new_lambda, values, &e) != TLDR_OK) {
+    const double t0 = cpu_seconds();
+    const tldr_status st = c->nlp->ops->eval_h(c->nlp->ctx, x, new_x, sigma, lambda, new_lambda, values, &e);
+    charge(t0, &c->timing.hess_cpu_s, &c->timing.hess_evals);
+    if (st != TLDR_OK) {
         note_cb_error(c, &e);
         return FALSE;
     }
@@ -150,6 +196,24 @@ static double to_ipopt_bound(double b)
     if (b >= IPOPT_INF || isinf(b)) return b > 0 ? IPOPT_INF : -IPOPT_INF;
     if (b <= -IPOPT_INF) return -IPOPT_INF;
     return b;
+}
+
+/* The extra options (solver.ipopt), after the tool's own so that they win; *refused: the first one Ipopt refused. */
+static int set_extra_options(IpoptProblem p, const tldr_solver_settings *s, const char **refused)
+{
+    for (int k = 0; k < s->n_ipopt_options; k++) {
+        const tldr_ipopt_option *o = &s->ipopt_options[k];
+        int ok = 0;
+        if (tldr_solver_option_reserved(o->name)) ok = 0;
+        else if (o->kind == TLDR_IPOPT_STRING) ok = AddIpoptStrOption(p, (char *)o->name, (char *)o->text);
+        else if (o->kind == TLDR_IPOPT_INTEGER) ok = AddIpoptIntOption(p, (char *)o->name, (Index)o->integer);
+        else ok = AddIpoptNumOption(p, (char *)o->name, o->number);
+        if (!ok) {
+            *refused = o->name;
+            return 0;
+        }
+    }
+    return 1;
 }
 
 /* Options that must hold for reproducible results, whatever the user's environment says. */
@@ -279,6 +343,14 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
         free(buf);
         return tldr_error_set(err, TLDR_ERR_INVALID, "solver: an Ipopt option was refused");
     }
+    const char *refused = NULL;
+    if (!set_extra_options(p, s, &refused)) {
+        FreeIpoptProblem(p);
+        free(buf);
+        return tldr_error_set(err, TLDR_ERR_INPUT,
+                              "solver: Ipopt refused option %s (check options with tldr_solver_check_options first)",
+                              refused);
+    }
 
     solve_ctx ctx = {.nlp = nlp, .settings = s};
     SetIntermediateCallback(p, cb_iter);
@@ -290,10 +362,14 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
     }
 
     double obj = NAN;
-    double t0 = now_seconds();
+    const double t0 = now_seconds(), c0 = cpu_seconds();
     int st = IpoptSolve(p, x, NULL, &obj, lam, zl, zu, &ctx);
+    ctx.timing.solve_cpu_s = cpu_seconds() - c0;
     res->solve_seconds = now_seconds() - t0;
     FreeIpoptProblem(p);
+    ctx.timing.callbacks_cpu_s = ctx.timing.f_cpu_s + ctx.timing.grad_f_cpu_s + ctx.timing.g_cpu_s +
+                                 ctx.timing.jac_g_cpu_s + ctx.timing.hess_cpu_s;
+    res->timing = ctx.timing;
 
     res->ipopt_status = st;
     res->outcome = outcome_of(st);

@@ -8,6 +8,26 @@
 
 #include "nlp/nlp.h"
 
+/* ---- Ipopt options passed through from the problem file (solver.ipopt) ----
+ *
+ * Any Ipopt option by name, applied after the tool's own settings (so it wins over them). The kind says which of
+ * Ipopt's typed setters receives the value; tldr_solver_check_options resolves an integer written for a number
+ * option to TLDR_IPOPT_NUMBER. Options this layer derives from tldr_solver_settings fields, or must own for
+ * reproducible results, are refused by the check (see tldr_solver_option_reserved). */
+typedef enum tldr_ipopt_kind {
+    TLDR_IPOPT_STRING = 0,  /* AddIpoptStrOption: text */
+    TLDR_IPOPT_INTEGER = 1, /* AddIpoptIntOption: integer */
+    TLDR_IPOPT_NUMBER = 2   /* AddIpoptNumOption: number */
+} tldr_ipopt_kind;
+
+typedef struct tldr_ipopt_option {
+    const char *name;   /* Ipopt's option name, e.g. "mu_strategy" (borrowed) */
+    tldr_ipopt_kind kind;
+    const char *text;   /* TLDR_IPOPT_STRING (borrowed) */
+    long integer;       /* TLDR_IPOPT_INTEGER */
+    double number;      /* TLDR_IPOPT_NUMBER (and the value of an integer resolved to a number option) */
+} tldr_ipopt_option;
+
 typedef struct tldr_solver_settings {
     double tol;             /* Ipopt tol (scaled NLP), default 1e-9 */
     double acceptable_tol;  /* Ipopt acceptable_tol, default 1e-6 */
@@ -30,6 +50,9 @@ typedef struct tldr_solver_settings {
      * factorisation, which dominated the rod problems' run time; Ipopt still grows it when MUMPS asks). */
     int mumps_mem_percent;
     FILE *progress;         /* if non-NULL, one line per iteration: iter, objective, inf_pr, inf_du, mu */
+    /* Extra Ipopt options (borrowed, may be NULL), applied last; check them first with tldr_solver_check_options. */
+    const tldr_ipopt_option *ipopt_options;
+    int n_ipopt_options;
 } tldr_solver_settings;
 
 typedef enum tldr_solver_outcome {
@@ -40,6 +63,18 @@ typedef enum tldr_solver_outcome {
     TLDR_SOLVER_FAILED        /* restoration failure, step too small, evaluation error, ... */
 } tldr_solver_outcome;
 
+/* Where the CPU time of one solve went (process CPU time, CLOCK_PROCESS_CPUTIME_ID, so BLAS threads count too).
+ * Ipopt's own work (linear algebra: MUMPS and BLAS; line search, updates) is solve_cpu_s - callbacks_cpu_s. */
+typedef struct tldr_solver_timing {
+    double solve_cpu_s;     /* CPU seconds of IpoptSolve, callbacks included */
+    double callbacks_cpu_s; /* CPU seconds inside the NLP callbacks: the sum of the five below */
+    double f_cpu_s, grad_f_cpu_s, g_cpu_s, jac_g_cpu_s, hess_cpu_s;
+    int f_evals, grad_f_evals, g_evals, jac_g_evals, hess_evals; /* value calls (structure queries excluded) */
+} tldr_solver_timing;
+
+/* Adds b's times and counts to a's (a homotopy's or a refinement's total). */
+void tldr_solver_timing_add(tldr_solver_timing *a, const tldr_solver_timing *b);
+
 typedef struct tldr_solver_result {
     tldr_solver_outcome outcome;
     int ipopt_status;          /* raw ApplicationReturnStatus */
@@ -48,6 +83,7 @@ typedef struct tldr_solver_result {
     double objective;          /* unscaled */
     double inf_pr, inf_du;     /* last iteration's (scaled) primal and dual infeasibility */
     double solve_seconds;      /* wall time of IpoptSolve */
+    tldr_solver_timing timing; /* CPU time of IpoptSolve and of the callbacks in it */
     int derivative_test_errors; /* -1 when the test was not run */
 } tldr_solver_result;
 
@@ -60,6 +96,24 @@ void tldr_solver_settings_default(tldr_solver_settings *s);
  * TLDR_ERR_IO if the derivative test output could not be captured. */
 tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s, double *x, double *lambda,
                               double *z_lo, double *z_hi, tldr_solver_result *res, tldr_error *err);
+
+/* Checks options against Ipopt's own option list (names, types, ranges, string settings) by setting them on a
+ * throw-away Ipopt problem, in order; Ipopt's complaint (which it prints on stdout) is captured into the message.
+ * Refuses names in tldr_solver_option_reserved and non-finite numbers. An integer given for a number option has its
+ * kind changed to TLDR_IPOPT_NUMBER (number = integer), so opts must be writable. Returns TLDR_OK, or
+ * TLDR_ERR_INPUT with *failed = the index of the first refused option (else -1) and err->msg saying why, without a
+ * location: the caller prefixes FILE:LINE:COL. Redirects file descriptor 1 while Ipopt speaks: like
+ * tldr_solver_solve, not for concurrent use. */
+tldr_status tldr_solver_check_options(tldr_ipopt_option *opts, int nopts, int *failed, tldr_error *err);
+
+/* NULL for an option users may set; otherwise why it is refused, naming the problem-file key to use instead where
+ * there is one (e.g. tol: "set solver.tol"). */
+const char *tldr_solver_option_reserved(const char *name);
+
+/* NULL, or a warning for an accepted option that replaces a choice the tool makes per solve (warm_start_*,
+ * mu_init: the homotopy and mesh refinement set these for warm re-solves; a value given here applies to every
+ * solve, cold or warm). */
+const char *tldr_solver_option_warning(const char *name);
 
 /* One-line explanation of an Ipopt ApplicationReturnStatus. Never NULL. */
 const char *tldr_solver_ipopt_message(int ipopt_status);
