@@ -64,6 +64,8 @@ void tldr_solver_settings_default(tldr_solver_settings *s)
     s->warm_mu_init = 1e-4;
     s->mumps_pivot_order = 0;
     s->mumps_mem_percent = 100;
+    s->mumps_permuting_scaling = 0;
+    s->mumps_scaling = 8;
 }
 
 const char *tldr_solver_ipopt_message(int st)
@@ -143,8 +145,10 @@ static Bool cb_jac_g(Index n, Number *x, Bool new_x, Index m, Index nele, Index 
     (void)n; (void)m;
     solve_ctx *c = ud;
     if (!values) {
-        memcpy(row, c->nlp->jac_row, (size_t)nele * sizeof *row);
-        memcpy(col, c->nlp->jac_col, (size_t)nele * sizeof *col);
+        if (nele > 0) { /* an NLP without constraints may leave its Jacobian arrays NULL */
+            memcpy(row, c->nlp->jac_row, (size_t)nele * sizeof *row);
+            memcpy(col, c->nlp->jac_col, (size_t)nele * sizeof *col);
+        }
         return TRUE;
     }
     if (nele == 0) return TRUE;
@@ -162,8 +166,10 @@ static Bool cb_h(Index n, Number *x, Bool new_x, Number sigma, Index m, Number *
     (void)n; (void)m;
     solve_ctx *c = ud;
     if (!values) {
-        memcpy(row, c->nlp->hess_row, (size_t)nele * sizeof *row);
-        memcpy(col, c->nlp->hess_col, (size_t)nele * sizeof *col);
+        if (nele > 0) {
+            memcpy(row, c->nlp->hess_row, (size_t)nele * sizeof *row);
+            memcpy(col, c->nlp->hess_col, (size_t)nele * sizeof *col);
+        }
         return TRUE;
     }
     tldr_error e;
@@ -225,6 +231,8 @@ static int set_options(IpoptProblem p, const tldr_solver_settings *s, int has_sc
     ok &= AddIpoptStrOption(p, "linear_solver", "mumps");
     ok &= AddIpoptIntOption(p, "mumps_pivot_order", s->mumps_pivot_order);
     ok &= AddIpoptIntOption(p, "mumps_mem_percent", s->mumps_mem_percent);
+    ok &= AddIpoptIntOption(p, "mumps_permuting_scaling", s->mumps_permuting_scaling);
+    ok &= AddIpoptIntOption(p, "mumps_scaling", s->mumps_scaling);
     ok &= AddIpoptNumOption(p, "tol", s->tol);
     ok &= AddIpoptNumOption(p, "acceptable_tol", s->acceptable_tol);
     ok &= AddIpoptIntOption(p, "max_iter", s->max_iter);

@@ -49,6 +49,15 @@ typedef struct tldr_solver_settings {
     /* MUMPS workspace head-room in percent, default 100 (Ipopt's 1000 makes MUMPS clear a 10x workspace at every
      * factorisation, which dominated the rod problems' run time; Ipopt still grows it when MUMPS asks). */
     int mumps_mem_percent;
+    /* MUMPS scaling of the KKT matrix: ICNTL(6) (mumps_permuting_scaling) default 0, ICNTL(8) (mumps_scaling)
+     * default 8, i.e. no weighted matching, and a row/column scaling computed afresh at every factorisation.
+     * Ipopt's defaults (7, 77) let MUMPS take the scaling of a weighted matching computed once, in the analysis,
+     * from the first KKT matrix of a solve; late in a solve, with the barrier terms orders of magnitude away
+     * from their first values, that scaling made threshold pivoting delay pivots until the fronts grew 20-80x
+     * (rod roll, N = 40..160: 30x the factor, 3-11 s per factorisation, workspace doubled up to 6400 %;
+     * docs/ocp.md section 5c). */
+    int mumps_permuting_scaling;
+    int mumps_scaling;
     FILE *progress;         /* if non-NULL, one line per iteration: iter, objective, inf_pr, inf_du, mu */
     /* Extra Ipopt options (borrowed, may be NULL), applied last; check them first with tldr_solver_check_options. */
     const tldr_ipopt_option *ipopt_options;

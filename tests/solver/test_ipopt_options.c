@@ -57,7 +57,7 @@ static void load_and_check(const char *lines, checked *c)
     c->check = tldr_solver_check_options(c->opts, c->n, &c->failed, &err);
     if (c->check != TLDR_OK) {
         const tldr_src_loc at = c->p.solver.ipopt[c->failed].loc;
-        snprintf(c->msg, sizeof c->msg, "%s:%d:%d: %s", c->p.source_path, at.line, at.col, err.msg);
+        snprintf(c->msg, sizeof c->msg, "%.256s:%d:%d: %s", c->p.source_path, at.line, at.col, err.msg);
     }
 }
 
