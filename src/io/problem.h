@@ -191,6 +191,11 @@ tldr_status tldr_problem_parse_string(const char *text, const char *display_name
 /* Writes the fully defaulted problem as YAML that loads back to the same struct, with units in comments. */
 void tldr_problem_print(FILE *out, const tldr_problem *p);
 
+/* Writes the solver.ipopt entries as "  ipopt:" and one "    name: value" line each (nothing when there are none),
+ * in a form that loads back to the same options: strings quoted, numbers in the shortest round-trip form with a
+ * decimal point or exponent. Meant for the `solver:` block of tldr_problem_print. */
+void tldr_problem_print_ipopt(FILE *out, const tldr_problem *p);
+
 /* Names used in the file format ("roll", "ideal-push", "min_time", "trapezoid", ...). */
 const char *tldr_task_type_name(tldr_task_type t);
 const char *tldr_model_kind_name(tldr_model_kind k);

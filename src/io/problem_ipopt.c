@@ -7,6 +7,8 @@
  * solver layer, which reports the option's position recorded here. */
 #include "io/problem_ipopt.h"
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "io/scalar.h"
@@ -104,4 +106,43 @@ tldr_status pv_ipopt_options(const pv_ctx *c, const yt_node *key, const yt_node 
         p->solver.n_ipopt++;
     }
     return TLDR_OK;
+}
+
+/* The shortest %.*g that reads back to x, with ".0" added when it would read as an integer. */
+static void number_text(double x, char *buf, size_t size)
+{
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(buf, size, "%.*g", prec, x);
+        if (strtod(buf, NULL) == x) break;
+    }
+    if (!strpbrk(buf, ".eE")) {
+        size_t n = strlen(buf);
+        if (n + 2 < size) memcpy(buf + n, ".0", 3);
+    }
+}
+
+void tldr_problem_print_ipopt(FILE *out, const tldr_problem *p)
+{
+    if (p->solver.n_ipopt <= 0) return;
+    fputs("  ipopt:\n", out);
+    for (int k = 0; k < p->solver.n_ipopt; k++) {
+        const tldr_problem_ipopt_option *o = &p->solver.ipopt[k];
+        fprintf(out, "    %s: ", o->name);
+        if (o->kind == TLDR_IPOPT_VALUE_INTEGER) {
+            fprintf(out, "%ld", o->integer);
+        } else if (o->kind == TLDR_IPOPT_VALUE_NUMBER) {
+            char buf[40];
+            number_text(o->number, buf, sizeof buf);
+            fputs(buf, out);
+        } else { /* double-quoted, so that "10" or "yes" stay strings */
+            fputc('"', out);
+            for (const char *c = o->text; *c; c++) {
+                if (*c == '"' || *c == '\\') fprintf(out, "\\%c", *c);
+                else if ((unsigned char)*c < 0x20) fprintf(out, "\\x%02X", (unsigned char)*c);
+                else fputc(*c, out);
+            }
+            fputc('"', out);
+        }
+        fputc('\n', out);
+    }
 }

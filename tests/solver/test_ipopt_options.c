@@ -13,12 +13,12 @@
 #include "solver/solver.h"
 #include "tap.h"
 
-static const char *const base =
-    "robot: {radius: 0.2, mass: 2.0}\n"
-    "limits: {max_force: 1.0}\n"
-    "task: {type: roll, distance: 1.0}\n"
+#define BASE_PROBLEM                                                                                                  \
+    "robot: {radius: 0.2, mass: 2.0}\n"                                                                                \
+    "limits: {max_force: 1.0}\n"                                                                                       \
+    "task: {type: roll, distance: 1.0}\n"                                                                              \
     "solver:\n"
-    "  ipopt:\n";
+static const char *const base = BASE_PROBLEM "  ipopt:\n";
 
 /* What the caller (src/app) does: copy the loader's records into the solver's option type. */
 static int convert(const tldr_problem *p, tldr_ipopt_option *o)
@@ -126,6 +126,28 @@ int main(void)
     tap_ok(c.check == TLDR_OK && c.failed == -1, "Ipopt accepts them all (%s)", c.msg);
     tap_ok(c.opts[2].kind == TLDR_IPOPT_NUMBER && c.opts[2].number == 1.0 && c.opts[1].kind == TLDR_IPOPT_INTEGER,
            "mu_init: 1 (a number option written as an integer) is passed on as the number 1; max_soc stays integer");
+
+    /* printed back, they load to the same options (strings stay strings, 1e-3 stays a number) */
+    {
+        char *printed = NULL;
+        size_t len = 0;
+        FILE *mem = open_memstream(&printed, &len);
+        tldr_problem_print_ipopt(mem, &c.p);
+        fclose(mem);
+        char text[4096];
+        snprintf(text, sizeof text, "%s%s", BASE_PROBLEM, printed);
+        tldr_problem q;
+        tldr_error err = {0};
+        tldr_status st = tldr_problem_parse_string(text, "<printed>", &q, &err);
+        int same = st == TLDR_OK && q.solver.n_ipopt == c.p.solver.n_ipopt;
+        for (int k = 0; same && k < q.solver.n_ipopt; k++) {
+            const tldr_problem_ipopt_option *a = &c.p.solver.ipopt[k], *b = &q.solver.ipopt[k];
+            same = strcmp(a->name, b->name) == 0 && a->kind == b->kind && strcmp(a->text, b->text) == 0 &&
+                   a->integer == b->integer && a->number == b->number;
+        }
+        tap_ok(same, "tldr_problem_print_ipopt's text loads back to the same six options (%s)", err.msg);
+        free(printed);
+    }
 
     /* the options reach Ipopt: print_user_options lists what was set, in Ipopt's own output file */
     {
