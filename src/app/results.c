@@ -69,6 +69,8 @@ tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_resul
             }
         }
     }
+    r.verify_cpu_s = outcome->verify_cpu_s;
+    r.process_cpu_s = cpu_s();
     if (st == TLDR_OK) st = write_set(&r, dir, err);
     tldr_verification_free(v);
     tldr_export_table_free(table);

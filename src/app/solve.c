@@ -25,9 +25,9 @@ static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_res
     if (t->objective->kind == TLDR_OBJ_MIN_TIME)
         fprintf(out, " (final time %.6f s + regularisation %.3g s)", s->final_time_s, s->objective - s->final_time_s);
     else fprintf(out, ", final time %.6f s", s->final_time_s);
-    fprintf(out, ", %d iterations, %.3f s in Ipopt (%d intervals over %d phase%s, %s)\n", rec->iterations,
-            rec->solve_seconds, tldr_solution_intervals(s), s->nphases, s->nphases == 1 ? "" : "s",
-            t->info.transcription);
+    fprintf(out, ", %d iterations, %.2f s CPU in Ipopt of which %.2f s our callbacks (%d intervals over %d phase%s, "
+            "%s)\n", rec->iterations, rec->timing.solve_cpu_s, rec->timing.callbacks_cpu_s, tldr_solution_intervals(s),
+            s->nphases, s->nphases == 1 ? "" : "s", t->info.transcription);
     const tldr_refine_record *rr = &rec->refine;
     if (rr->npasses)
         fprintf(out, "mesh refined %d times: %d -> %d intervals, objective %.9g -> %.9g\n", rr->npasses,

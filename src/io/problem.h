@@ -72,6 +72,24 @@ typedef struct tldr_problem_options {
     tldr_problem_option item[TLDR_MAX_OPTIONS];
 } tldr_problem_options;
 
+/* One entry of solver.ipopt (an Ipopt option by name; docs/problem-format.md). The kinds number like the solver
+ * layer's tldr_ipopt_kind; the io layer only reads the YAML, the solver layer checks the option against Ipopt. */
+#define TLDR_MAX_IPOPT_OPTIONS 32
+typedef enum tldr_ipopt_value_kind {
+    TLDR_IPOPT_VALUE_STRING = 0,  /* a word or quoted text; YAML true/false become "yes"/"no" */
+    TLDR_IPOPT_VALUE_INTEGER = 1, /* a plain decimal integer */
+    TLDR_IPOPT_VALUE_NUMBER = 2   /* a plain decimal number with a fraction or exponent */
+} tldr_ipopt_value_kind;
+
+typedef struct tldr_problem_ipopt_option {
+    char name[64];
+    tldr_ipopt_value_kind kind;
+    char text[256]; /* STRING */
+    long integer;   /* INTEGER */
+    double number;  /* NUMBER */
+    tldr_src_loc loc; /* the value's position, for FILE:LINE:COL when the solver layer refuses it */
+} tldr_problem_ipopt_option;
+
 typedef struct tldr_problem {
     char source_path[4096]; /* the file it came from ("<string>" for parsed text) */
     char name[128];         /* results/<name>/; [A-Za-z0-9._-], default: file basename without extension */
@@ -207,6 +225,8 @@ typedef struct tldr_problem {
         double max_cpu_time_s;      /* solver.max_cpu_time, default 600, > 0 */
         tldr_hessian_kind hessian;  /* solver.hessian: exact (default) | limited-memory */
         int derivative_test;        /* solver.derivative_test: false (default) | true (Ipopt second-order test) */
+        int n_ipopt;                /* solver.ipopt: extra Ipopt options in file order (io/problem_ipopt.c) */
+        tldr_problem_ipopt_option ipopt[TLDR_MAX_IPOPT_OPTIONS];
     } solver;
 } tldr_problem;
 
@@ -223,6 +243,11 @@ tldr_status tldr_problem_parse_string(const char *text, const char *display_name
 
 /* Writes the fully defaulted problem as YAML that loads back to the same struct, with units in comments. */
 void tldr_problem_print(FILE *out, const tldr_problem *p);
+
+/* Writes the solver.ipopt entries as "  ipopt:" and one "    name: value" line each (nothing when there are none),
+ * in a form that loads back to the same options: strings quoted, numbers in the shortest round-trip form with a
+ * decimal point or exponent. Meant for the `solver:` block of tldr_problem_print. */
+void tldr_problem_print_ipopt(FILE *out, const tldr_problem *p);
 
 /* Names used in the file format ("roll", "ideal-push", "min_time", "trapezoid", ...). */
 const char *tldr_task_type_name(tldr_task_type t);

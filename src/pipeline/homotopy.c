@@ -15,6 +15,7 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
         rec->last = out->solver;
         rec->iterations += out->solver.iterations;
         rec->solve_seconds += out->solver.solve_seconds;
+        tldr_solver_timing_add(&rec->timing, &out->solver.timing);
         return st;
     }
     tldr_solver_settings ws = *ss;
@@ -32,6 +33,7 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
         rec->last = next.solver;
         rec->iterations += next.solver.iterations;
         rec->solve_seconds += next.solver.solve_seconds;
+        tldr_solver_timing_add(&rec->timing, &next.solver.timing);
         rec->eps[step] = t->ladder[k];
         rec->step_iterations[step] = next.solver.iterations;
         rec->nsteps = step + 1;

@@ -46,6 +46,7 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
         tldr_pipeline_solver_settings(t->warm_start, s, &wss);
         tldr_status st = tldr_pipeline_warm_guess(t, &wss, &guess, &rec->warm, err);
         if (st != TLDR_OK) return st;
+        tldr_solver_timing_add(&rec->timing, &rec->warm.timing); /* the CPU split counts every solve of the run */
         if (rec->warm.solved) {
             const tldr_stage_start from = {&guess, NULL, NULL, NULL, NULL, NULL, 0, 0};
             tldr_error werr = {0};
@@ -58,6 +59,7 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
                 return TLDR_OK;
             }
             if (st != TLDR_ERR_NOT_CONVERGED) return tldr_error_set(err, st, "%s", werr.msg);
+            rec->timing = tried.timing;
             snprintf(rec->warm.note, sizeof rec->warm.note,
                      "the warm-started implicit solve did not converge (%.150s); solved cold", werr.msg);
             tldr_stage_output_free(&res->final);
@@ -81,6 +83,7 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
         tldr_stage_output_free(&res->final);
         rec->iterations = tried.iterations; /* the failed attempt's effort counts */
         rec->solve_seconds = tried.solve_seconds;
+        rec->timing = tried.timing;
         tldr_findings_warn(&res->findings, "from the task's constructed start the solve did not converge (%.200s); "
                                           "retried from the straight-line start", gerr.msg);
     }

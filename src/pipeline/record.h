@@ -25,6 +25,7 @@ typedef struct tldr_warm_record {
     double objective, final_time_s;
     int iterations;
     double solve_seconds;
+    tldr_solver_timing timing;
     int nphases;
     double phase_duration_s[TLDR_TASK_MAX_PHASES];
     char note[256];           /* why the warm start was not used ("" when it was) */
@@ -35,6 +36,8 @@ typedef struct tldr_solve_record {
     tldr_solver_result last;  /* the last Ipopt solve (status, message) */
     int iterations;           /* all Ipopt iterations (homotopy and refinement; not the warm task's) */
     double solve_seconds;     /* wall time inside Ipopt, summed the same way */
+    tldr_solver_timing timing; /* CPU time of every Ipopt solve of the run (the warm task's and failed attempts'
+                                * included) and of our callbacks in them */
     int n_variables, n_constraints; /* the final NLP */
     int nsteps;               /* homotopy steps solved (0: a single solve) */
     double eps[TLDR_TASK_MAX_LADDER];

@@ -86,6 +86,7 @@ tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings 
         free_meshes(meshes, np);
         rec->iterations += next.solver.iterations;
         rec->solve_seconds += next.solver.solve_seconds;
+        tldr_solver_timing_add(&rec->timing, &next.solver.timing);
         if (sst != TLDR_OK) {
             snprintf(failure, sizeof failure, "mesh refinement pass %d (%d intervals) did not converge (%.300s); the "
                      "schedule is from the previous mesh", rr->npasses + 1, tldr_solution_intervals(&cur->solution),

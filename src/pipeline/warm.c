@@ -81,6 +81,7 @@ tldr_status tldr_pipeline_warm_guess(const tldr_task *t, const tldr_solver_setti
     tldr_status st = tldr_stage_solve(wt, NULL, NAN, NULL, ss, &out, &werr);
     w->iterations = out.solver.iterations;
     w->solve_seconds = out.solver.solve_seconds;
+    w->timing = out.solver.timing;
     if (st != TLDR_OK) {
         snprintf(w->note, sizeof w->note, "the scheduled solve failed (%.150s); the implicit solve started cold",
                  werr.msg);

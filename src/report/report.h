@@ -20,6 +20,8 @@ typedef struct tldr_report {
     const tldr_export_table *exported;  /* the firmware setpoint table, or NULL (not exported) */
     const tldr_sim *sim;                /* the verification's replay, or NULL (not verified) */
     unsigned export_formats;            /* TLDR_EXPORT_FORMAT_* bits to write */
+    double process_cpu_s;               /* the process's CPU time when the files are written [s], 0: not given */
+    double verify_cpu_s;                /* of which the verification replay [s] */
 } tldr_report;
 
 typedef struct tldr_writer {

@@ -168,6 +168,31 @@ static void write_rods(FILE *f, const tldr_report *r, tldr_error *err)
     fprintf(f, "\n  ]");
 }
 
+/* Where the CPU time went: every Ipopt solve of the run (homotopy, refinement, warm task, failed attempts), of it
+ * our NLP callbacks and Ipopt's own work (linear algebra), the verification replay, and the rest of the process
+ * (loading, checks, building the task, writing results) up to the moment the files are written. */
+static void write_timing(FILE *f, const tldr_report *r)
+{
+    const tldr_solver_timing *tm = &r->result->record.timing;
+    key(f, "timing");
+    fprintf(f, "{\"solve_cpu_s\": ");
+    tldr_json_number(f, tm->solve_cpu_s);
+    fprintf(f, ", \"callbacks_cpu_s\": ");
+    tldr_json_number(f, tm->callbacks_cpu_s);
+    fprintf(f, ", \"ipopt_cpu_s\": ");
+    tldr_json_number(f, tm->solve_cpu_s - tm->callbacks_cpu_s);
+    fprintf(f, ", \"verification_cpu_s\": ");
+    tldr_json_number(f, r->verify_cpu_s);
+    if (r->process_cpu_s > 0) {
+        fprintf(f, ", \"process_cpu_s\": ");
+        tldr_json_number(f, r->process_cpu_s);
+        fprintf(f, ", \"tool_cpu_s\": ");
+        tldr_json_number(f, fmax(0.0, r->process_cpu_s - tm->solve_cpu_s - r->verify_cpu_s));
+    }
+    fprintf(f, ", \"evaluations\": {\"f\": %d, \"grad_f\": %d, \"g\": %d, \"jac_g\": %d, \"hess\": %d}}",
+            tm->f_evals, tm->grad_f_evals, tm->g_evals, tm->jac_g_evals, tm->hess_evals);
+}
+
 tldr_status tldr_write_summary_json(const tldr_report *r, FILE *f, tldr_error *err)
 {
     const tldr_task *t = r->task;
@@ -215,6 +240,7 @@ tldr_status tldr_write_summary_json(const tldr_report *r, FILE *f, tldr_error *e
     }
     key(f, "solve_seconds");
     tldr_json_number(f, rec->solve_seconds);
+    write_timing(f, r);
     fprintf(f, "\n}\n");
     return TLDR_OK;
 }

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The climb gallery: every case of cases.txt solved from scratch, its outcome checked against the table. TAP output.
+# Usage: run_gallery.sh TLDROPT_EXE SOURCE_ROOT [NAME...]   (names: run only those cases)
+set -u
+exe=$1
+root=$2
+shift 2
+only=" $* "
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+n=0
+fail=0
+ok() { n=$((n + 1)); if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi; }
+
+# problem text for one case; $1 name, $2 gravity, $3 rods, $4 stroke, $5 step height, $6 max force, $7 distance to
+# the edge (0: starting at rest against it)
+problem() {
+    cat <<YAML
+name: $1
+robot:
+  radius: 0.4
+  mass: 25.0
+  inertia: 1.6
+  rods: {count: $3, stroke: $4, max_force: $6, moving_mass: 0.1, max_speed: 0.1}
+world:
+  gravity: $2
+  friction: {sphere: 0.5, tip: 0.0, edge: 0.9}
+task:
+  type: climb
+  step_height: $5
+  step_distance: $7
+objective: min_time
+horizon: 60.0
+transcription:
+  intervals: 20
+YAML
+}
+
+while read -r name g rods stroke ratio factor expect rest; do
+    case "$name" in ''|'#'*) continue ;; esac
+    [ "$only" != "  " ] && [[ "$only" != *" $name "* ]] && continue
+    distance=0.2
+    [ "${rest:-}" = rest ] && distance=0
+    h=$(awk -v s="$stroke" -v r="$ratio" 'BEGIN { printf "%.4g", s * r }')
+    # the quasi-static onset force, from check with a force far above it
+    problem "$name" "$g" "$rods" "$stroke" "$h" 10000 "$distance" > "$work/$name-probe.yaml"
+    onset=$("$exe" check "$work/$name-probe.yaml" 2>&1 | sed -n 's/.*at onset.*needs \([0-9.]*\) N.*/\1/p' | head -1)
+    if [ -n "$onset" ]; then
+        force=$(awk -v f="$onset" -v k="$factor" 'BEGIN { printf "%.1f", f * k }')
+    else
+        onset=none
+        force=50
+    fi
+    problem "$name" "$g" "$rods" "$stroke" "$h" "$force" "$distance" > "$work/$name.yaml"
+    "$exe" solve "$work/$name.yaml" -o "$work/$name" > "$work/$name.out" 2> "$work/$name.err"
+    rc=$?
+    msg=$(grep '^tldropt: ' "$work/$name.err" | grep -v '^tldropt: warning: ' | tail -1 | cut -c10-)
+    case "$expect" in
+    solved)
+        verdict=$(sed -n 's/^verification[^:]*: //p' "$work/$name.out" | head -1)
+        between=$(sed -n 's/^between the points[^:]*: worst violation \([^ ]*\).*/\1/p' "$work/$name.out" | head -1)
+        line=$(grep -m1 ": solved\|: acceptable" "$work/$name.out")
+        ok $((rc != 0)) "$name (h $h m, onset $onset N, max_force $force N): solved (exit $rc${msg:+: $msg})"
+        echo "# $name: ${line#*: } | between the points $between of scale | plant: $verdict"
+        ;;
+    refused)
+        # refused before the solve: no Ipopt iterations, the message carries a force or a length
+        iters=$(grep -c "iterations" "$work/$name.err")
+        ok $((rc != 1 || iters != 0)) "$name (h $h m, onset $onset N, max_force $force N): refused before the solve: $msg"
+        ;;
+    diagnosed)
+        named=$(grep -c "Most violated at the last iterate: " "$work/$name.err")
+        ok $((rc != 1 || named == 0)) "$name (h $h m, onset $onset N, max_force $force N): not solved, diagnosed: $msg"
+        ;;
+    *)
+        ok 1 "$name: unknown outcome '$expect'"
+        ;;
+    esac
+done < "$root/tests/gallery/cases.txt"
+echo "1..$n"
+exit $fail
