@@ -13,7 +13,7 @@
 static double cpu_s(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
 /* The writers that apply, each into one file of a new set at dir. */
-static tldr_status write_set(const tldr_report *r, const char *dir, tldr_error *err)
+static tldr_status write_set(const tldr_report *r, const char *dir, const tldr_app_products *want, tldr_error *err)
 {
     tldr_result_set *rs = NULL;
     tldr_status st = tldr_result_set_begin(&rs, dir, err);
@@ -30,6 +30,7 @@ static tldr_status write_set(const tldr_report *r, const char *dir, tldr_error *
         const tldr_status cst = tldr_result_set_close(rs, f, err);
         if (st == TLDR_OK) st = cst;
     }
+    if (st == TLDR_OK && want && want->stop) st = want->stop(want->stop_ctx, "while writing the results", err);
     if (st == TLDR_OK) return tldr_result_set_commit(&rs, err);
     tldr_result_set_abort(&rs);
     return st;
@@ -71,7 +72,7 @@ tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_resul
     }
     r.verify_cpu_s = outcome->verify_cpu_s;
     r.process_cpu_s = cpu_s();
-    if (st == TLDR_OK) st = write_set(&r, dir, err);
+    if (st == TLDR_OK) st = write_set(&r, dir, want, err);
     tldr_verification_free(v);
     tldr_export_table_free(table);
     tldr_export_plan_free(plan);

@@ -12,6 +12,9 @@ typedef struct tldr_app_products {
     int write_export;               /* 1: its files go into the set */
     int verify;                     /* 1: replay it through the plant (src/sim) and write the verification */
     tldr_sim_settings simulate;
+    /* asked just before the set replaces dir (NULL: never stops): not TLDR_OK abandons it, writing nothing */
+    tldr_status (*stop)(void *ctx, const char *what, tldr_error *err);
+    void *stop_ctx;
 } tldr_app_products;
 
 /* What came out of them, for the closing lines. */

@@ -5,7 +5,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "app/monitor.h"
 #include "app/results.h"
+#include "app/solver_options.h"
 #include "app/stored.h"
 #include "core/result_set.h"
 #include "io/problem.h"
@@ -55,20 +57,34 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     /* before a long solve: a directory that cannot receive the results is refused now, with nothing created */
     if ((st = tldr_output_dir_check(dir, err)) != TLDR_OK) return st;
     FILE *log = opt ? opt->log : NULL;
+    tldr_ipopt_option ipopt[TLDR_MAX_IPOPT_OPTIONS];
+    int n_ipopt = 0;
+    if ((st = tldr_app_ipopt_options(&p, ipopt, &n_ipopt, err)) != TLDR_OK) return st;
 
     tldr_task *t = NULL;
     if ((st = tldr_task_build(&t, &p, err)) != TLDR_OK) return st;
+    tldr_app_monitor mon;
+    tldr_app_monitor_begin(&mon, t->info.name, log, !(opt && opt->progress));
     tldr_pipeline_settings ps;
     tldr_pipeline_settings_default(&ps);
     ps.progress = opt && opt->progress ? log : NULL;
+    ps.monitor = tldr_app_monitor_iteration;
+    ps.monitor_ctx = &mon;
+    ps.ipopt_options = ipopt;
+    ps.n_ipopt_options = n_ipopt;
     tldr_pipeline_result res;
     st = tldr_pipeline_run(t, &ps, &res, err);
+    /* a signal that came after the last iteration (checking, verifying): stop before anything is written */
+    if (st == TLDR_OK) st = tldr_app_monitor_check(&mon, "after the solve", err);
+    tldr_app_monitor_clear(&mon);
     if (log && res.findings.warnings[0]) fprintf(log, "tldropt: warning: %s: %s\n", t->info.name, res.findings.warnings);
     tldr_app_products want;
     memset(&want, 0, sizeof want);
     tldr_app_export_settings(&p, &want.exporting);
     want.write_export = p.export_.enabled;
     want.verify = !(opt && opt->no_verify);
+    want.stop = tldr_app_monitor_stop;
+    want.stop_ctx = &mon;
     if (st == TLDR_OK) st = tldr_app_sim_settings(&p, &want.simulate, NULL, err);
     tldr_app_outcome outcome;
     if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &want, &outcome, err);
@@ -81,10 +97,12 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
         if (out && outcome.verified_run)
             fprintf(out, "verification (replay through the plant, %.2f s CPU): %s\n", outcome.verify_cpu_s,
                     outcome.verification.verdict);
-    } else if (err && (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
+    } else if (err && st != TLDR_ERR_INTERRUPTED && st != TLDR_ERR_TERMINATED &&
+               (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
         const size_t n = strlen(err->msg);
         snprintf(err->msg + n, sizeof err->msg - n, " (%s: nothing written)", t->info.name);
     }
+    tldr_app_monitor_end(&mon);
     tldr_pipeline_result_free(&res);
     tldr_task_free(t);
     return st;
@@ -120,6 +138,9 @@ tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
     tldr_status st = tldr_problem_load(path, &p, err);
     tldr_sim_settings sim;
     if (st == TLDR_OK) st = tldr_app_sim_settings(&p, &sim, NULL, err); /* simulate: keys are src/sim's to check */
+    tldr_ipopt_option ipopt[TLDR_MAX_IPOPT_OPTIONS];
+    int n_ipopt = 0;
+    if (st == TLDR_OK) st = tldr_app_ipopt_options(&p, ipopt, &n_ipopt, err); /* solver.ipopt: Ipopt's to check */
     if (st == TLDR_OK && out) tldr_problem_print(out, &p);
     if (st == TLDR_OK && out && p.task.type == TLDR_TASK_CLIMB) {
         tldr_task *t = NULL;

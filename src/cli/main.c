@@ -14,8 +14,9 @@ static const char *usage_text =
     "                 solve the problem in FILE (YAML, SI units; see docs/problem-format.md) and write\n"
     "                 schedule.csv, summary.json and SVG plots into DIR (default results/<name>/); rod\n"
     "                 schedules also get their firmware tables and are replayed through the plant, which\n"
-    "                 prints a verdict (--no-verify skips it). --progress prints one line per Ipopt\n"
-    "                 iteration on stderr.\n"
+    "                 prints a verdict (--no-verify skips it). On a terminal one updating line on stderr\n"
+    "                 shows the homotopy step, refinement pass and iteration; --progress prints one line\n"
+    "                 per Ipopt iteration instead. Ctrl-C (SIGINT) or SIGTERM stops the solve cleanly.\n"
     "  export FILE [--rate HZ] [--format header,csv,json] [--schedule DIR] [-o DIR]\n"
     "                 the firmware setpoint tables of FILE's stored schedule (DIR/schedule.csv, default\n"
     "                 results/<name>/) into -o DIR (default <schedule dir>/firmware/); see docs/export-format.md\n"
@@ -42,7 +43,8 @@ static const char *usage_text =
     "  0  solved (or checked / written)\n"
     "  1  the solver did not converge, or the task is infeasible\n"
     "  2  bad input file, bad option or bad usage (messages are FILE:LINE:COL: ...)\n"
-    "  3  I/O error (a file could not be read or written)\n";
+    "  3  I/O error (a file could not be read or written)\n"
+    "  130, 143  interrupted by SIGINT, SIGTERM (nothing written)\n";
 
 static int usage_error(const char *fmt, const char *arg)
 {

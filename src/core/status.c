@@ -15,6 +15,8 @@ const char *tldr_status_string(tldr_status code)
     case TLDR_ERR_INVALID: return "invalid argument";
     case TLDR_ERR_NUMERIC: return "numerical failure";
     case TLDR_ERR_INFEASIBLE: return "task infeasible";
+    case TLDR_ERR_INTERRUPTED: return "interrupted";
+    case TLDR_ERR_TERMINATED: return "terminated";
     }
     return "unknown status";
 }
@@ -30,6 +32,8 @@ int tldr_status_exit_code(tldr_status code)
     case TLDR_ERR_INVALID: return 2;
     case TLDR_ERR_IO:
     case TLDR_ERR_NOMEM: return 3;
+    case TLDR_ERR_INTERRUPTED: return 130;
+    case TLDR_ERR_TERMINATED: return 143;
     }
     return 1;
 }

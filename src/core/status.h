@@ -16,7 +16,9 @@ typedef enum tldr_status {
     TLDR_ERR_NOMEM = 4,         /* allocation failed */
     TLDR_ERR_INVALID = 5,       /* API misuse: bad argument, wrong dimension, call out of order */
     TLDR_ERR_NUMERIC = 6,       /* NaN/Inf in a model evaluation, singular matrix, integrator failure */
-    TLDR_ERR_INFEASIBLE = 7     /* a pre-solve check proved the task impossible */
+    TLDR_ERR_INFEASIBLE = 7,    /* a pre-solve check proved the task impossible */
+    TLDR_ERR_INTERRUPTED = 8,   /* stopped by SIGINT (the user pressed Ctrl-C) */
+    TLDR_ERR_TERMINATED = 9     /* stopped by SIGTERM */
 } tldr_status;
 
 #define TLDR_ERROR_MSG_LEN 1024
@@ -29,7 +31,9 @@ typedef struct tldr_error {
 /* Short, constant description of a status code ("ok", "input error", ...). Never NULL. */
 const char *tldr_status_string(tldr_status code);
 
-/* Process exit status for a code: 0 ok, 1 not converged / infeasible, 2 bad input or usage, 3 I/O error. */
+/* Process exit status for a code: 0 ok, 1 not converged / infeasible, 2 bad input or usage, 3 I/O error,
+ * 130 interrupted (SIGINT), 143 terminated (SIGTERM): 128 + the signal's number, as a shell reports a process the
+ * signal killed. */
 int tldr_status_exit_code(tldr_status code);
 
 /* Sets err->code and formats err->msg (printf-style); returns code so callers can `return tldr_error_set(...)`.

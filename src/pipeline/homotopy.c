@@ -3,6 +3,7 @@
 #include "pipeline/steps.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_stage_start *start,
@@ -11,7 +12,9 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
 {
     memset(out, 0, sizeof *out);
     if (t->nladder == 0) { /* nothing relaxed: one solve */
-        tldr_status st = tldr_stage_solve(t, NULL, NAN, start, ss, out, err);
+        tldr_solver_settings one = *ss;
+        if (!one.stage) one.stage = "solve";
+        tldr_status st = tldr_stage_solve(t, NULL, NAN, start, &one, out, err);
         rec->last = out->solver;
         rec->iterations += out->solver.iterations;
         rec->solve_seconds += out->solver.solve_seconds;
@@ -28,8 +31,11 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
             from = (tldr_stage_start){NULL, NULL, out->x, out->lambda, out->z_lo, out->z_hi, out->n, out->m};
             ws.warm_start = 1;
         }
-        st = tldr_stage_solve(t, NULL, t->ladder[k], &from, &ws, &next, err);
         const int step = k - first;
+        char label[64];
+        snprintf(label, sizeof label, "homotopy step %d of %d", step + 1, nsteps);
+        if (!ss->stage) ws.stage = label;
+        st = tldr_stage_solve(t, NULL, t->ladder[k], &from, &ws, &next, err);
         rec->last = next.solver;
         rec->iterations += next.solver.iterations;
         rec->solve_seconds += next.solver.solve_seconds;
@@ -40,7 +46,8 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
         tldr_stage_output_free(out);
         *out = next;
         if (st != TLDR_OK) {
-            tldr_error_prefix(err, "homotopy step %d of %d (parameter %g): ", step + 1, nsteps, t->ladder[k]);
+            if (st != TLDR_ERR_INTERRUPTED && st != TLDR_ERR_TERMINATED) /* the monitor's message says where */
+                tldr_error_prefix(err, "homotopy step %d of %d (parameter %g): ", step + 1, nsteps, t->ladder[k]);
             break;
         }
     }

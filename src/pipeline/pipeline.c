@@ -25,6 +25,10 @@ void tldr_pipeline_solver_settings(const tldr_task *t, const tldr_pipeline_setti
     ss->limited_memory = t->solve.limited_memory;
     ss->derivative_test = t->solve.derivative_test;
     ss->progress = s ? s->progress : NULL;
+    ss->monitor = s ? s->monitor : NULL;
+    ss->monitor_ctx = s ? s->monitor_ctx : NULL;
+    ss->ipopt_options = s ? s->ipopt_options : NULL;
+    ss->n_ipopt_options = s ? s->n_ipopt_options : 0;
 }
 
 void tldr_pipeline_result_free(tldr_pipeline_result *res)

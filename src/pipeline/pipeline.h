@@ -18,6 +18,12 @@
 typedef struct tldr_pipeline_settings {
     FILE *progress;  /* one line per Ipopt iteration (NULL: none) */
     int refine;      /* 1 (default): refine as the task says; 0: check between the points only */
+    /* called after every Ipopt iteration of every stage, with the stage's label ("homotopy step 2 of 5",
+     * "refinement pass 1 (82 intervals)", "warm start (scheduled)"); may stop the run (solver.h) */
+    tldr_solver_monitor_fn monitor;
+    void *monitor_ctx;
+    const tldr_ipopt_option *ipopt_options; /* solver.ipopt, checked (tldr_solver_check_options); borrowed */
+    int n_ipopt_options;
 } tldr_pipeline_settings;
 
 void tldr_pipeline_settings_default(tldr_pipeline_settings *s);

@@ -77,6 +77,11 @@ tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings 
         if ((st = split_meshes(&cur->solution, viol, tol, meshes, err)) != TLDR_OK) break;
         /* primal and multipliers interpolated from the coarser optimum, restarted near its barrier parameter */
         tldr_solver_settings ss = *ss0;
+        char label[64];
+        int nnew = 0;
+        for (int p = 0; p < np; p++) nnew += meshes[p].intervals;
+        snprintf(label, sizeof label, "refinement pass %d (%d intervals)", rr->npasses + 1, nnew);
+        ss.stage = label;
         ss.warm_start = 1;
         ss.warm_mu_init = 1e-6;
         const tldr_stage_start from = {&cur->solution, &duals, NULL, NULL, NULL, NULL, 0, 0};
@@ -87,6 +92,11 @@ tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings 
         rec->iterations += next.solver.iterations;
         rec->solve_seconds += next.solver.solve_seconds;
         tldr_solver_timing_add(&rec->timing, &next.solver.timing);
+        if (sst == TLDR_ERR_INTERRUPTED || sst == TLDR_ERR_TERMINATED) { /* stopped, not failed: nothing is kept */
+            tldr_stage_output_free(&next);
+            st = tldr_error_set(err, sst, "%s", e2.msg);
+            break;
+        }
         if (sst != TLDR_OK) {
             snprintf(failure, sizeof failure, "mesh refinement pass %d (%d intervals) did not converge (%.300s); the "
                      "schedule is from the previous mesh", rr->npasses + 1, tldr_solution_intervals(&cur->solution),

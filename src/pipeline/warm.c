@@ -78,7 +78,9 @@ tldr_status tldr_pipeline_warm_guess(const tldr_task *t, const tldr_solver_setti
     w->attempted = 1;
     tldr_stage_output out;
     tldr_error werr = {0};
-    tldr_status st = tldr_stage_solve(wt, NULL, NAN, NULL, ss, &out, &werr);
+    tldr_solver_settings wss = *ss;
+    wss.stage = "warm start: the scheduled solve";
+    tldr_status st = tldr_stage_solve(wt, NULL, NAN, NULL, &wss, &out, &werr);
     w->iterations = out.solver.iterations;
     w->solve_seconds = out.solver.solve_seconds;
     w->timing = out.solver.timing;

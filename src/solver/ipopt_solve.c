@@ -21,6 +21,8 @@ typedef struct solve_ctx {
     int iterations;
     double inf_pr, inf_du;
     tldr_solver_timing timing;
+    tldr_status stopped; /* the monitor's code when it stopped the solve */
+    tldr_error stop_err;
 } solve_ctx;
 
 static double cpu_seconds(void)
@@ -77,7 +79,7 @@ const char *tldr_solver_ipopt_message(int st)
     case Infeasible_Problem_Detected: return "the constraints are locally infeasible";
     case Search_Direction_Becomes_Too_Small: return "search direction became too small (check scaling and feasibility)";
     case Diverging_Iterates: return "iterates diverged (an unbounded variable grows without limit)";
-    case User_Requested_Stop: return "stopped by a callback (an evaluation failed)";
+    case User_Requested_Stop: return "stopped by a callback (an evaluation failed, or the monitor stopped it)";
     case Feasible_Point_Found: return "a feasible point was found (square problem)";
     case Maximum_Iterations_Exceeded: return "maximum number of iterations exceeded";
     case Restoration_Failed: return "restoration phase failed (the problem may be infeasible)";
@@ -195,6 +197,15 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
     if (c->settings->progress)
         fprintf(c->settings->progress, "iter %4d%s  objective %+.8e  inf_pr %.2e  inf_du %.2e  mu %.1e  step %.2e\n",
                 iter, alg_mod ? "r" : " ", obj, inf_pr, inf_du, mu, alpha_pr);
+    if (c->settings->monitor) {
+        const tldr_solver_iterate it = {c->settings->stage ? c->settings->stage : "", iter, alg_mod != 0, obj,
+                                        inf_pr, inf_du, mu};
+        const tldr_status st = c->settings->monitor(c->settings->monitor_ctx, &it, &c->stop_err);
+        if (st != TLDR_OK) {
+            c->stopped = st;
+            return FALSE;
+        }
+    }
     return TRUE;
 }
 
@@ -412,6 +423,8 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
         if (rc != TLDR_OK) return rc;
     }
     if (res->outcome == TLDR_SOLVED || res->outcome == TLDR_SOLVED_ACCEPTABLE) return TLDR_OK;
+    if (ctx.stopped != TLDR_OK)
+        return tldr_error_set(err, ctx.stopped, "%s", ctx.stop_err.msg);
     if (ctx.cb_failed)
         return tldr_error_set(err, TLDR_ERR_NOT_CONVERGED, "solver: %s after %d iterations; first evaluation error: %s",
                               tldr_solver_ipopt_message(st), ctx.iterations, ctx.cb_err.msg);

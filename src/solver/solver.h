@@ -28,6 +28,19 @@ typedef struct tldr_ipopt_option {
     double number;      /* TLDR_IPOPT_NUMBER (and the value of an integer resolved to a number option) */
 } tldr_ipopt_option;
 
+/* One Ipopt iteration, as the monitor sees it. */
+typedef struct tldr_solver_iterate {
+    const char *stage;   /* the settings' stage label ("" when none) */
+    int iteration;       /* Ipopt's iteration counter (0 = the start point) */
+    int restoration;     /* 1 while in the restoration phase */
+    double objective;    /* scaled objective */
+    double inf_pr, inf_du, mu;
+} tldr_solver_iterate;
+
+/* Called after every iteration. TLDR_OK: go on; any other code stops the solve, which then returns that code and
+ * the monitor's message (err). */
+typedef tldr_status (*tldr_solver_monitor_fn)(void *ctx, const tldr_solver_iterate *it, tldr_error *err);
+
 typedef struct tldr_solver_settings {
     double tol;             /* Ipopt tol (scaled NLP), default 1e-9 */
     double acceptable_tol;  /* Ipopt acceptable_tol, default 1e-6 */
@@ -59,6 +72,9 @@ typedef struct tldr_solver_settings {
     int mumps_permuting_scaling;
     int mumps_scaling;
     FILE *progress;         /* if non-NULL, one line per iteration: iter, objective, inf_pr, inf_du, mu */
+    tldr_solver_monitor_fn monitor; /* if non-NULL, called after every iteration (may stop the solve) */
+    void *monitor_ctx;
+    const char *stage;      /* a label for the monitor ("homotopy step 2 of 5"), borrowed; NULL: "" */
     /* Extra Ipopt options (borrowed, may be NULL), applied last; check them first with tldr_solver_check_options. */
     const tldr_ipopt_option *ipopt_options;
     int n_ipopt_options;

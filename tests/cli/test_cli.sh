@@ -147,5 +147,35 @@ ok $? "the same seed gives byte-identical outputs with 1 and 2 jobs (summary.jso
 "$exe" simulate "$root/problems/leverage.yaml" --schedule "$tmp/lev" --spread friction=2 >/dev/null 2>&1; rc=$?
 ok $(( rc != 2 )) "a spread fraction of 2 exits 2 (got $rc)"
 
+# Interrupted solves (roll.yaml takes many seconds): SIGINT stops Ipopt at its next iteration, exit 130 with a message,
+# nothing written and no temporary folder left; SIGTERM the same with exit 143. An existing result set stays as it was.
+mkdir -p "$tmp/sig" && cp -r "$tmp/lev" "$tmp/sig/kept"
+for sig in INT TERM; do
+    timeout --preserve-status -s "$sig" 2 "$exe" solve "$root/problems/roll.yaml" -o "$tmp/sig/kept" >/dev/null 2>"$tmp/stderr"; rc=$?
+    want=$([ "$sig" = INT ] && echo 130 || echo 143)
+    [ "$rc" -eq "$want" ] && grep -q "roll: .* (SIG$sig) during homotopy step .*, iteration [0-9]*; nothing written" "$tmp/stderr" &&
+        diff -r "$tmp/lev" "$tmp/sig/kept" >/dev/null && [ "$(ls -A "$tmp/sig")" = kept ]
+    ok $? "SIG$sig during a solve: exit $rc (want $want), the old set untouched, no temporaries ($(msg "$tmp/stderr"))"
+done
+# On a terminal a solve that takes more than a second shows where it is on one updating line; in scripts it does not.
+script -qec "timeout --preserve-status -s INT 3 '$exe' solve '$root/problems/roll.yaml' -o '$tmp/sig/tty'" "$tmp/typescript" >/dev/null 2>&1
+grep -q $'\r\033\[Kroll: homotopy step 1 of 5, iteration [0-9]* (constraint violation' "$tmp/typescript"
+ok $? "on a terminal: a status line with the homotopy step and the iteration"
+timeout --preserve-status -s INT 3 "$exe" solve "$root/problems/roll.yaml" -o "$tmp/sig/notty" >/dev/null 2>"$tmp/stderr"
+! grep -q $'\r' "$tmp/stderr"; ok $? "not on a terminal: no status line"
+
+# solver.ipopt: an option Ipopt does not know is refused at its FILE:LINE:COL by check and by solve; a good one is used.
+sed 's/^transcription:/solver:\n  ipopt:\n    mu_strategy: adaptive\n    no_such_option: 3\ntranscription:/' "$root/problems/roll-ideal.yaml" >"$tmp/ipopt_bad.yaml"
+line=$(grep -n "no_such_option" "$tmp/ipopt_bad.yaml" | cut -d: -f1)
+for cmd in check solve; do
+    if [ "$cmd" = check ]; then "$exe" check "$tmp/ipopt_bad.yaml" >/dev/null 2>"$tmp/stderr"
+    else "$exe" solve "$tmp/ipopt_bad.yaml" -o "$tmp/ipopt_out" >/dev/null 2>"$tmp/stderr"; fi
+    grep -q "ipopt_bad.yaml:$line:21: solver.ipopt: .*no_such_option" "$tmp/stderr" && [ ! -e "$tmp/ipopt_out" ]
+    ok $? "$cmd refuses an unknown Ipopt option at its position ($(msg "$tmp/stderr"))"
+done
+sed 's/^transcription:/solver:\n  ipopt:\n    mu_strategy: adaptive\ntranscription:/' "$root/problems/roll-ideal.yaml" >"$tmp/ipopt_good.yaml"
+"$exe" solve "$tmp/ipopt_good.yaml" -o "$tmp/ipopt_good" >/dev/null 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "a valid solver.ipopt option solves ($(msg "$tmp/stderr"))"
+
 echo "1..$n"
 [ "$fails" -eq 0 ]
