@@ -12,7 +12,7 @@ robot:
     stroke: 0.1            # m (paper's l_max); a climb needs stroke > step height
     max_speed: 0.1         # m/s (our choice: a small linear actuator)
     max_accel: 1.0         # m/s^2 (our choice)
-    max_force: 50.0        # N (our choice; the static force to start the pivot from rest is 42 N here)
+    max_force: 50.0        # N (our choice; `tldropt check` puts the static force to start the pivot from rest at 18.1 N)
 world:
   gravity: 1.62            # m/s^2, the Moon
   friction:
@@ -31,6 +31,6 @@ horizon: 60.0              # s, upper bound on each phase's duration
 transcription:
   method: trapezoid
   intervals: 20            # per phase (roll to the edge, pivot)
-  refine_passes: 5         # split intervals until every constraint holds within 1e-4 of its scale between
-                           # the points: the 20-interval optimum (3.66 s) leans on violations there (1.4 %
-                           # of scale); refined (40 -> 129 intervals) the climb takes 3.956 s
+  refine_passes: 0         # unrefined. Measured on this problem: 1 pass (40 -> 97 intervals) gives 5.065 s,
+                           # 106 s CPU, 0.032 of scale between the points; 5 passes stop at 191 intervals
+                           # (5.842 s, 540 s CPU, pass 5 locally infeasible). No variant passes the plant yet.

@@ -41,7 +41,8 @@ typedef struct tldr_solve_record {
     int n_variables, n_constraints; /* the final NLP */
     int nsteps;               /* homotopy steps solved (0: a single solve) */
     double eps[TLDR_TASK_MAX_LADDER];
-    int step_iterations[TLDR_TASK_MAX_LADDER];
+    int step_iterations[TLDR_TASK_MAX_LADDER]; /* every attempt of the rung, intermediate ones included */
+    int step_cuts[TLDR_TASK_MAX_LADDER];       /* intermediate relaxations the rung needed (homotopy.c) */
     tldr_refine_record refine;
     tldr_warm_record warm;
 } tldr_solve_record;

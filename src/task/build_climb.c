@@ -189,8 +189,16 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
         if ((st = tldr_ocp_link_map(t->spec, phase, jump, err)) != TLDR_OK) return st;
         t->phase[phase].entry = "edge impact";
     } else {
+        /* from rest at the edge: the sphere at rest, the rods at rest wherever the plan sets them. A rod must
+         * already bear on the ground when the pivot starts: nothing else holds the sphere against its weight's
+         * moment about the edge (the lower ground is left at once), and a retracted rod is centimetres off it.
+         * The robot sets its rods while it still rests on the lower ground, before the plan's t = 0. */
         ph->x0_lo[0] = ph->x0_hi[0] = theta_e;
-        rods_start_retracted_at_rest(ph, K);
+        ph->x0_lo[1] = ph->x0_hi[1] = 0.0;
+        for (int i = 0; i < K; i++) {
+            const int iv = tldr_consistent_ix_ldot(K, i);
+            ph->x0_lo[iv] = ph->x0_hi[iv] = 0.0;
+        }
     }
     ph->xf_lo[0] = ph->xf_hi[0] = theta_e + phi0; /* phi = 0: on the top */
     ph->xf_lo[1] = 0.0;                           /* still moving forward (or at rest) */

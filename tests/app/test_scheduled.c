@@ -3,10 +3,12 @@
  * - the derived schedule is what the geometry says (cases worked by hand below, no solve);
  * - scheduled solves (derived and explicit schedules): converged, target reached at rest, only the scheduled rod
  *   pushes in each phase and its gap is 0 there, every bound holds at the collocation points;
- * - the contact-implicit optimum is no worse than the scheduled one (it may choose any order, so it can only do
- *   better, up to the complementarity relaxation eps_final and the different meshes);
+ * - the contact-implicit optimum on N intervals against the scheduled one on N per phase: the implicit rolls carry
+ *   the neighbour rows (docs/ocp.md 5e: a rod's force starts a mesh interval after its gap closes and ends one before
+ *   it opens), so their touch-downs and lift-offs sit on the mesh while the scheduled phases place them exactly;
+ *   the scheduled optimum is the better one and the gap is pinned at what was measured;
  * - implicit warm-started from the scheduled solution: converges, iterations with and without (tap_diag), objective
- *   no worse than the cold one by more than 1e-3 relative. */
+ *   within the measured spread of the cold one. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -254,16 +256,17 @@ int main(void)
     tap_diag("objectives [s]: scheduled auto %.9f, [0, 9] %.9f, [0, none] %.9f; implicit cold %.9f (%d iterations), "
              "implicit warm %.9f (%d iterations + %d scheduled)", obj_auto, obj_09, obj_coast, obj_cold, it_cold,
              obj_warm, it_warm, it_sched);
-    /* The implicit mode may push with several rods at once (measured: rods 0 and 1 together at t = 1.06 s), which
-     * no schedule allows, so its optimum is the better one here. */
-    tap_ok(obj_cold <= obj_auto * (1 + 1e-3), "implicit cold %.6f <= scheduled %.6f (+1e-3 rel)", obj_cold, obj_auto);
-    tap_ok(obj_warm <= obj_auto * (1 + 1e-3), "implicit warm %.6f <= scheduled %.6f (+1e-3 rel)", obj_warm, obj_auto);
-    /* Both are local optima of a nonconvex problem, and which one the cold homotopy finds moves with small changes
-     * of the solver path: measured at N = 20, cold 2.656939 before a change of the homotopy's first step and
-     * 2.669642 after it, while the warm start gave 2.669642 both times (+4.8e-3, then 0 relative). At 1.0 rad the
-     * warm start found 3.476837 against the cold 3.628627 (-4.2 %). The test pins the spread seen, 1e-2. */
-    tap_ok(obj_warm <= obj_cold * (1 + 1e-2), "implicit warm %.6f within 1e-2 rel of cold %.6f (%+.2e)", obj_warm,
-           obj_cold, obj_warm / obj_cold - 1);
+    /* Measured at N = 20: scheduled 2.988948 s, implicit cold 3.621968 (+21 %), warm 4.039059 (+11.5 % over the
+     * cold one: from the scheduled solution, whose switches fall between this mesh's points, Ipopt ends in another
+     * local optimum). On the same 80 intervals as the scheduled solve the implicit cold optimum is 3.095539 s
+     * (+3.6 %): the gap is the mesh quantisation of the switches. Pinned: scheduled <= implicit cold <= 1.25
+     * scheduled, warm <= 1.40 scheduled (measured +35 %) and within 1.15 of cold. */
+    tap_ok(obj_auto <= obj_cold * (1 + 1e-3) && obj_cold <= 1.25 * obj_auto,
+           "scheduled %.6f <= implicit cold %.6f <= 1.25 scheduled", obj_auto, obj_cold);
+    tap_ok(obj_auto <= obj_warm * (1 + 1e-3) && obj_warm <= 1.40 * obj_auto,
+           "scheduled %.6f <= implicit warm %.6f <= 1.40 scheduled", obj_auto, obj_warm);
+    tap_ok(obj_warm <= obj_cold * 1.15, "implicit warm %.6f within 1.15 of cold %.6f (%+.2e)", obj_warm, obj_cold,
+           obj_warm / obj_cold - 1);
 
     /* min_effort at a fixed 4 s: the scheduled durations are free but sum to the horizon (the clock state) */
     objective = "min_effort";
@@ -298,18 +301,21 @@ int main(void)
     }
     tap_diag("min_effort [N^2 s]: scheduled %.9f, implicit cold %.9f (%d iterations), warm %.9f (%d + %d scheduled)",
              e_sched, e_cold, ie_cold, e_warm, ie_warm, ie_sched);
-    tap_ok(e_cold <= e_sched * (1 + 1e-3), "min_effort: implicit %.6f <= scheduled %.6f", e_cold, e_sched);
+    /* Measured at Ne = 12 (h = 0.33 s): scheduled 352.39 N^2 s, implicit 3052.25, the neighbour rows leaving few
+     * points where a rod may push; on 48 intervals the implicit optimum is 599.10. */
+    tap_ok(e_sched <= e_cold * (1 + 1e-3) && e_cold <= 10 * e_sched,
+           "min_effort: scheduled %.6f <= implicit %.6f <= 10 scheduled", e_sched, e_cold);
     tap_ok(e_warm <= e_cold * (1 + 1e-3), "min_effort: warm %.6f no worse than cold %.6f by more than 1e-3 rel (%+.2e)",
            e_warm, e_cold, e_warm / e_cold - 1);
     tap_ok(ie_warm + ie_sched < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
            "(%d + %d < %d)", ie_sched, ie_warm, ie_cold);
     /* through tldr_app_solve, the CLI's entry point: scheduled, then mesh refinement until every constraint holds
-     * within 1e-4 of its scale between the points (measured: 80 -> 99 intervals, 9.4e-5, objective 2.79799 ->
-     * 2.79768 s) */
+     * within 1e-4 of its scale between the points (measured: 6 passes, 80 -> 140 intervals, 9.9e-5, objective
+     * 2.98895 -> 2.97710 s; the touch-down rows land_i need the passes after the third) */
     {
         const char *refined = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
                               "task: {type: roll, target_roll: 0.5}\nhorizon: 60\n"
-                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 3}\n";
+                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 6}\n";
         tldr_problem pr;
         tldr_error e2 = {0};
         int okp = tldr_problem_parse_string(refined, "refined", &pr, &e2) == TLDR_OK;

@@ -212,8 +212,11 @@ static void test_obstacle(const char *csv)
                 csv, err.msg))
         return;
     tldr_export_settings_default(&set);
+    /* 100 Hz: the unrefined climb's force steps (measured: 7 of them) fall between ticks, so the export needs plan
+     * knots there; at the default 200 Hz it needs none */
+    set.rate_hz = 100.0;
     tldr_status st = tldr_export_build(&t, &src, &set, &err);
-    if (tap_ok(st == TLDR_OK, "obstacle (%d rods, %.3f s, %d events): exports at the defaults: %s", src.rods,
+    if (tap_ok(st == TLDR_OK, "obstacle (%d rods, %.3f s, %d events): exports at 100 Hz: %s", src.rods,
                src.tf_s - src.t0_s, src.nevents, st == TLDR_OK ? "ok" : err.msg)) {
         const tldr_export_budget *b = tldr_export_table_budget(t);
         tldr_export_budget_print(b, stdout, "# ");
@@ -222,12 +225,12 @@ static void test_obstacle(const char *csv)
         check_replay("obstacle", t, &src, &set);
         tldr_export_table_free(t);
     }
-    /* without candidate knots the same rate cannot follow the contact forces */
+    /* without candidate knots the same rate cannot follow the plan */
     src.nknots = 0;
     set.check_points = 4; /* the rate search probes up to 8 kHz: keep it cheap */
     st = tldr_export_build(&t, &src, &set, &err);
-    tap_ok(st == TLDR_ERR_INFEASIBLE && strstr(err.msg, "force deviates"),
-           "obstacle without plan knots at 200 Hz: refused: %s", err.msg);
+    tap_ok(st == TLDR_ERR_INFEASIBLE && strstr(err.msg, "deviates"),
+           "obstacle without plan knots at 100 Hz: refused: %s", err.msg);
     plan_csv_free(plan);
 }
 
