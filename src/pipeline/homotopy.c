@@ -3,7 +3,7 @@
  *
  * Step control: a decade step can be too long for the relaxed complementarity (Ipopt ends locally infeasible
  * although the next rung is reachable from a closer one). A rung that fails is then approached through
- * geometric midpoints eps = sqrt(eps_done eps_try) from the last solved relaxation, up to MAX_CUTS midpoints per
+ * geometric midpoints eps = sqrt(eps_done eps_try) from the last solved relaxation, up to MAX_CUTS (2) midpoints per
  * rung, after each success aiming at the rung again; the first rung has nothing to step from and is not cut. */
 #include "pipeline/steps.h"
 
@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
-enum { MAX_CUTS = 4 };
+enum { MAX_CUTS = 2 };
 
 static void account(tldr_solve_record *rec, const tldr_stage_output *o)
 {
