@@ -82,9 +82,9 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
             if (err) *err = e1;
             if (!stopped(st)) { /* the monitor's message says where */
                 if (rec->step_cuts[step])
-                    tldr_error_prefix(err, "homotopy step %d of %d (parameter %g, after %d intermediate "
-                                      "relaxations down to %.3g): ", step + 1, nsteps, target,
-                                      rec->step_cuts[step], eps_try);
+                    tldr_error_prefix(err, "homotopy step %d of %d (parameter %g; %d intermediate relaxations "
+                                      "tried; solved down to %.3g, the last try %.3g failed): ", step + 1,
+                                      nsteps, target, rec->step_cuts[step], eps_done, eps_try);
                 else
                     tldr_error_prefix(err, "homotopy step %d of %d (parameter %g): ", step + 1, nsteps, target);
             }
