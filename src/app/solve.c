@@ -25,7 +25,8 @@ static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_res
     const char *unit = tldr_task_objective_unit(t);
     fprintf(out, "%s: %s, objective %.9g %s", t->info.name, rec->last.status_name, s->objective, unit);
     if (t->objective->kind == TLDR_OBJ_MIN_TIME)
-        fprintf(out, " (final time %.6f s + regularisation %.3g s)", s->final_time_s, s->objective - s->final_time_s);
+        fprintf(out, " (final time %.6f s + smoothing and idle-tip terms %.3g s)", s->final_time_s,
+                s->objective - s->final_time_s);
     else fprintf(out, ", final time %.6f s", s->final_time_s);
     fprintf(out, ", %d iterations, %.2f s CPU in Ipopt of which %.2f s our callbacks (%d intervals over %d phase%s, "
             "%s)\n", rec->iterations, rec->timing.solve_cpu_s, rec->timing.callbacks_cpu_s, tldr_solution_intervals(s),

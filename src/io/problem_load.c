@@ -76,6 +76,7 @@ void tldr_problem_defaults(tldr_problem *p)
     p->limits.force_margin = 0.1;
     p->limits.speed_margin = 0.1;
     p->limits.rest_preload = 0.05;
+    p->limits.hover_weight = TLDR_HOVER_WEIGHT_DEFAULT;
     tldr_problem_export_defaults(p);
     p->objective = TLDR_OBJ_MIN_TIME;
     p->horizon_s = TLDR_DEFAULT_HORIZON_S;
@@ -255,7 +256,7 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
 {
     static const char *const keys[] = {"max_force", "min_shell_force", "min_edge_force", "friction_margin",
                                        "touchdown_speed", "touchdown_time", "force_margin", "speed_margin",
-                                       "rest_preload"};
+                                       "rest_preload", "hover_weight"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "limits", keys, COUNT(keys)));
@@ -275,7 +276,8 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
         case 5: TRY(pv_ranged(c, kn, v, path, &range_touchdown_time, &p->limits.touchdown_time_s)); break;
         case 6: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.force_margin)); break;
         case 7: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.speed_margin)); break;
-        default: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload)); break;
+        case 8: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload)); break;
+        default: TRY(pv_ranged(c, kn, v, path, &range_weight, &p->limits.hover_weight)); break;
         }
         if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
@@ -578,7 +580,7 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (p->limits.margin_loc.line)
             return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
                            "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "
-                           "touchdown_time, force_margin, speed_margin, rest_preload) are for rod models; the ideal pusher has only "
+                           "touchdown_time, force_margin, speed_margin, rest_preload, hover_weight) are for rod models; the ideal pusher has only "
                            "limits.max_force");
     }
 

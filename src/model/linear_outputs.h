@@ -6,7 +6,7 @@
 
 #include "model/model.h"
 
-#define TLDR_LINEAR_MAX_OUTPUTS 8
+#define TLDR_LINEAR_MAX_OUTPUTS 40 /* room for one per rod (32 at most) and a few more */
 
 typedef struct tldr_linear_output {
     char name[48], unit[24];

@@ -7,17 +7,59 @@
 
 #include "core/constants.h"
 
+#define NV 5   /* local variables of a rod's outputs */
+#define NOUT 4 /* outputs per rod: vn, land, clear, hover */
+
 typedef struct approach_data {
     const tldr_model *inner;
     int K, edge;
-    double r, phase, h, phi0, theta_e, tau, v_touch;
-    char names[3 * TLDR_CONSISTENT_MAX_RODS][24];
+    double r, phase, h, phi0, theta_e, tau, v_touch, hover_force;
+    char names[NOUT * TLDR_CONSISTENT_MAX_RODS][24];
 } approach_data;
 
-/* A function of rod i's local variables v = (theta, theta_dot, l_i, ldot_i): value, gradient, Hessian (4 x 4). */
+/* A function of rod i's local variables v = (theta, theta_dot, l_i, ldot_i, lambda_i): value, gradient, Hessian. */
 typedef struct jet {
-    double v, g[4], H[4][4];
+    double v, g[NV], H[NV][NV];
 } jet;
+
+/* a b, by the product rule */
+static jet jet_mul(const jet *a, const jet *b)
+{
+    jet o;
+    o.v = a->v * b->v;
+    for (int i = 0; i < NV; i++) {
+        o.g[i] = a->v * b->g[i] + b->v * a->g[i];
+        for (int j = 0; j < NV; j++)
+            o.H[i][j] = a->v * b->H[i][j] + b->v * a->H[i][j] + a->g[i] * b->g[j] + b->g[i] * a->g[j];
+    }
+    return o;
+}
+
+/* hover_i = (1 - exp(-l_i / l_s)) exp(-(gap_i / g_c)^2) exp(-lambda_i / hover_force). The gap enters squared so the
+ * output stays below 1 at the infeasible iterates where gap_i < 0; l_i and lambda_i are >= 0 by their bounds. */
+static jet hover(const approach_data *d, const double *x, const double *u, int i, const jet *gap)
+{
+    jet a = {0}, b = {0}, c = {0};
+    const double e = exp(-x[tldr_consistent_ix_l(d->K, i)] / TLDR_TIP_CLEAR_LENGTH_M);
+    a.v = 1.0 - e;
+    a.g[2] = e / TLDR_TIP_CLEAR_LENGTH_M;
+    a.H[2][2] = -e / (TLDR_TIP_CLEAR_LENGTH_M * TLDR_TIP_CLEAR_LENGTH_M);
+    const double gc2 = TLDR_TIP_CLEARANCE_M * TLDR_TIP_CLEARANCE_M;
+    b.v = exp(-gap->v * gap->v / gc2);
+    for (int p = 0; p < NV; p++) {
+        const double qp = 2.0 * gap->v * gap->g[p] / gc2;
+        b.g[p] = -b.v * qp;
+        for (int q = 0; q < NV; q++) {
+            const double qq = 2.0 * gap->v * gap->g[q] / gc2;
+            b.H[p][q] = b.v * (qp * qq - 2.0 * (gap->g[p] * gap->g[q] + gap->v * gap->H[p][q]) / gc2);
+        }
+    }
+    c.v = exp(-u[tldr_consistent_iu_lambda(d->K, i)] / d->hover_force);
+    c.g[4] = -c.v / d->hover_force;
+    c.H[4][4] = c.v / (d->hover_force * d->hover_force);
+    const jet ab = jet_mul(&a, &b);
+    return jet_mul(&ab, &c);
+}
 
 /* gap_i and its rate d gap_i / dt as jets. */
 static void gap_jets(const approach_data *d, const double *x, int i, jet *gap, jet *rate)
@@ -54,12 +96,13 @@ static void gap_jets(const approach_data *d, const double *x, int i, jet *gap, j
     rate->H[1][0] += -d->r * cp;
 }
 
-/* Output k (0: vn_i, 1: land_i, 2: clear_i) of rod i as a jet. */
-static jet output(const approach_data *d, const double *x, int i, int k)
+/* Output k (0: vn_i, 1: land_i, 2: clear_i, 3: hover_i) of rod i as a jet. */
+static jet output(const approach_data *d, const double *x, const double *u, int i, int k)
 {
     jet gap, rate;
     gap_jets(d, x, i, &gap, &rate);
     if (k == 0) return rate;
+    if (k == 3) return hover(d, x, u, i, &gap);
     if (k == 2) { /* clear_i = gap_i - g_c (1 - exp(-l_i / l_s)) */
         const double e = exp(-x[tldr_consistent_ix_l(d->K, i)] / TLDR_TIP_CLEAR_LENGTH_M);
         gap.v -= TLDR_TIP_CLEARANCE_M * (1 - e);
@@ -69,9 +112,9 @@ static jet output(const approach_data *d, const double *x, int i, int k)
     }
     jet o = rate;
     o.v += d->v_touch + gap.v / d->tau;
-    for (int a = 0; a < 4; a++) {
+    for (int a = 0; a < NV; a++) {
         o.g[a] += gap.g[a] / d->tau;
-        for (int b = 0; b < 4; b++) o.H[a][b] += gap.H[a][b] / d->tau;
+        for (int b = 0; b < NV; b++) o.H[a][b] += gap.H[a][b] / d->tau;
     }
     return o;
 }
@@ -79,7 +122,10 @@ static jet output(const approach_data *d, const double *x, int i, int k)
 /* Column in z of rod i's local variable a. */
 static int column(const approach_data *d, int i, int a)
 {
-    return a < 2 ? a : a == 2 ? tldr_consistent_ix_l(d->K, i) : tldr_consistent_ix_ldot(d->K, i);
+    return a < 2    ? a
+         : a == 2 ? tldr_consistent_ix_l(d->K, i)
+         : a == 3 ? tldr_consistent_ix_ldot(d->K, i)
+                  : d->inner->nx + tldr_consistent_iu_lambda(d->K, i);
 }
 
 static tldr_var_info var_info(const tldr_model *m, tldr_var_kind kind, int i)
@@ -87,7 +133,7 @@ static tldr_var_info var_info(const tldr_model *m, tldr_var_kind kind, int i)
     const approach_data *d = m->data;
     const tldr_model *in = d->inner;
     if (kind == TLDR_VAR_OUTPUT && i >= in->nc)
-        return (tldr_var_info){d->names[i - in->nc], i - in->nc < 2 * d->K ? "m/s" : "m"};
+        return (tldr_var_info){d->names[i - in->nc], i - in->nc < 2 * d->K ? "m/s" : i - in->nc < 3 * d->K ? "m" : "1"};
     return in->ops->var_info(in, kind, i);
 }
 
@@ -99,7 +145,7 @@ static tldr_status eval(const tldr_model *m, const double *x, const double *u, d
     if (st != TLDR_OK) return st;
     const int ny = tldr_model_ny(in);
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 3; k++) y[ny + k * d->K + i] = output(d, x, i, k).v;
+        for (int k = 0; k < NOUT; k++) y[ny + k * d->K + i] = output(d, x, u, i, k).v;
     return TLDR_OK;
 }
 
@@ -111,11 +157,11 @@ static tldr_status jac(const tldr_model *m, const double *x, const double *u, do
     tldr_status st = in->ops->jac(in, x, u, J, err);
     if (st != TLDR_OK) return st;
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 3; k++) {
+        for (int k = 0; k < NOUT; k++) {
             double *row = J + (size_t)(ny + k * d->K + i) * nz;
             memset(row, 0, sizeof(double) * (size_t)nz);
-            const jet o = output(d, x, i, k);
-            for (int a = 0; a < 4; a++) row[column(d, i, a)] = o.g[a];
+            const jet o = output(d, x, u, i, k);
+            for (int a = 0; a < NV; a++) row[column(d, i, a)] = o.g[a];
         }
     return TLDR_OK;
 }
@@ -129,12 +175,12 @@ static tldr_status hess(const tldr_model *m, const double *x, const double *u, c
     tldr_status st = in->ops->hess(in, x, u, w, H, err); /* reads the first ny weights only */
     if (st != TLDR_OK) return st;
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 3; k++) {
+        for (int k = 0; k < NOUT; k++) {
             const double wi = w[ny + k * d->K + i];
             if (wi == 0) continue;
-            const jet o = output(d, x, i, k);
-            for (int a = 0; a < 4; a++)
-                for (int b = 0; b < 4; b++) H[(size_t)column(d, i, a) * nz + column(d, i, b)] += wi * o.H[a][b];
+            const jet o = output(d, x, u, i, k);
+            for (int a = 0; a < NV; a++)
+                for (int b = 0; b < NV; b++) H[(size_t)column(d, i, a) * nz + column(d, i, b)] += wi * o.H[a][b];
         }
     return TLDR_OK;
 }
@@ -146,10 +192,10 @@ static void jac_mask(const tldr_model *m, unsigned char *mask)
     const int nz = tldr_model_nz(in), ny = tldr_model_ny(in);
     in->ops->jac_mask(in, mask);
     for (int i = 0; i < d->K; i++)
-        for (int k = 0; k < 3; k++) {
+        for (int k = 0; k < NOUT; k++) {
             unsigned char *row = mask + (size_t)(ny + k * d->K + i) * nz;
             memset(row, 0, (size_t)nz);
-            for (int a = 0; a < 4; a++) row[column(d, i, a)] = 1;
+            for (int a = 0; a < (k == 3 ? NV : 4); a++) row[column(d, i, a)] = 1; /* lambda_i: hover_i only */
         }
 }
 
@@ -159,11 +205,12 @@ static void hess_mask(const tldr_model *m, unsigned char *mask)
     const tldr_model *in = d->inner;
     const int nz = tldr_model_nz(in);
     in->ops->hess_mask(in, mask);
-    /* (theta, theta_dot, l_i, ldot_i) pairs that a rate or gap couples; theta_dot-theta_dot, theta_dot-ldot, l-l,
-     * l-ldot and ldot-ldot are zero */
-    static const int pa[6][2] = {{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 2}, {2, 2}}; /* l-l: the clearance's */
+    /* (theta, theta_dot, l_i, ldot_i, lambda_i) pairs that a rate or gap couples; theta_dot-theta_dot,
+     * theta_dot-ldot, l-ldot and ldot-ldot are zero; l-l is the clearance's and the hover's, the lambda pairs the
+     * hover's (it is a function of theta, l_i and lambda_i) */
+    static const int pa[9][2] = {{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 2}, {2, 2}, {0, 4}, {2, 4}, {4, 4}};
     for (int i = 0; i < d->K; i++)
-        for (int e = 0; e < 6; e++) {
+        for (int e = 0; e < 9; e++) {
             const int a = column(d, i, pa[e][0]), b = column(d, i, pa[e][1]);
             mask[(size_t)a * nz + b] = mask[(size_t)b * nz + a] = 1;
         }
@@ -183,30 +230,32 @@ static const tldr_model_ops approach_ops = {
 };
 
 tldr_status tldr_tip_approach_create(tldr_model *out, const tldr_model *inner, const tldr_consistent_params *p,
-                                     tldr_support_mode mode, double tau_land_s, double v_touch_mps, tldr_error *err)
+                                     tldr_support_mode mode, double tau_land_s, double v_touch_mps,
+                                     double hover_force_N, tldr_error *err)
 {
     memset(out, 0, sizeof *out);
     if (mode != TLDR_SUPPORT_ROLL && mode != TLDR_SUPPORT_EDGE)
         return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: mode must be R or E (got %d)", (int)mode);
-    if (!(tau_land_s > 0) || !(v_touch_mps >= 0))
-        return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: tau_land must be > 0 s and v_touch >= 0 m/s (got "
-                              "%g s, %g m/s)", tau_land_s, v_touch_mps);
-    if (p->K < 1 || p->K > TLDR_CONSISTENT_MAX_RODS || inner->nx < 2 + 2 * p->K)
-        return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: %d rods do not fit a model with %d states", p->K,
-                              inner->nx);
+    if (!(tau_land_s > 0) || !(v_touch_mps >= 0) || !(hover_force_N > 0))
+        return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: tau_land must be > 0 s, v_touch >= 0 m/s and "
+                              "hover_force > 0 N (got %g s, %g m/s, %g N)", tau_land_s, v_touch_mps, hover_force_N);
+    if (p->K < 1 || p->K > TLDR_CONSISTENT_MAX_RODS || inner->nx < 2 + 2 * p->K || inner->nu < 2 * p->K)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: %d rods do not fit a model with %d states and "
+                              "%d controls", p->K, inner->nx, inner->nu);
     approach_data *d = calloc(1, sizeof *d);
     if (!d) return tldr_error_set(err, TLDR_ERR_NOMEM, "tip approach: out of memory");
     *d = (approach_data){inner, p->K, mode == TLDR_SUPPORT_EDGE, p->r, p->phase, p->h, tldr_consistent_edge_phi0(p),
-                         tldr_consistent_edge_theta(p), tau_land_s, v_touch_mps, {{0}}};
+                         tldr_consistent_edge_theta(p), tau_land_s, v_touch_mps, hover_force_N, {{0}}};
     for (int i = 0; i < p->K; i++) {
         snprintf(d->names[i], sizeof d->names[i], "vn_%d", i);
         snprintf(d->names[p->K + i], sizeof d->names[p->K + i], "land_%d", i);
         snprintf(d->names[2 * p->K + i], sizeof d->names[2 * p->K + i], "clear_%d", i);
+        snprintf(d->names[3 * p->K + i], sizeof d->names[3 * p->K + i], "hover_%d", i);
     }
     out->ops = &approach_ops;
     out->data = d;
     out->nx = inner->nx;
     out->nu = inner->nu;
-    out->nc = inner->nc + 3 * p->K;
+    out->nc = inner->nc + NOUT * p->K;
     return TLDR_OK;
 }

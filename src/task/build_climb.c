@@ -135,6 +135,7 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
     t->initial_guess = tldr_climb_guess;
     t->post_solve[t->npost++] = step_check;
     t->post_solve[t->npost++] = tldr_rod_energy_report;
+    t->post_solve[t->npost++] = tldr_rod_idle_tip_report;
     const int K = cp.K, rolls = p->task.step_distance_m > 0;
     if (rolls && p->objective != TLDR_OBJ_MIN_TIME)
         return tldr_error_set(err, TLDR_ERR_INPUT,

@@ -44,11 +44,13 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
     t->has_rods = 1;
     t->rods = cp;
     t->post_solve[t->npost++] = tldr_rod_energy_report;
+    t->post_solve[t->npost++] = tldr_rod_idle_tip_report;
     const int K = cp.K;
     const double target = p->task.target_roll_given ? p->task.target_roll_rad : p->task.distance_m / cp.r;
     const int stance = p->task.end_at_rest && !p->task.leverage_only;
     int sides = 0;
     if (stance && (st = tldr_rod_rest_stance(t, &cp, target, &m, &sides, err)) != TLDR_OK) return st;
+    if (p->task.end_at_rest && (st = tldr_rod_rest_equilibrium(t, &cp, &m, err)) != TLDR_OK) return st;
     tldr_phase *ph;
     if ((st = tldr_task_add_phase(t, m, "roll", TLDR_SUPPORT_ROLL, p->transcription.intervals, &ph, err)) != TLDR_OK)
         return st;
@@ -70,6 +72,7 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
     }
     tldr_rod_sphere_support(p, &cp, ph, m);
     if (stance) tldr_rod_rest_stance_bounds(p, &cp, ph, m, sides);
+    if (p->task.end_at_rest) tldr_rod_rest_equilibrium_bounds(&cp, ph, m);
     ph->duration_guess_s = fmin(10.0, p->horizon_s); /* for a free final time */
     /* initial guess: a steady roll */
     const double T0 = tldr_task_expected_duration(t, ph->duration_guess_s);

@@ -132,6 +132,7 @@ static tldr_status schedule_phase(const tldr_problem *p, const tldr_consistent_p
         if (p->task.end_at_rest) {
             ph->xf_lo[1] = ph->xf_hi[1] = 0.0;
             for (int i = 0; i < K; i++) ph->xf_lo[tldr_consistent_ix_ldot(K, i)] = ph->xf_hi[tldr_consistent_ix_ldot(K, i)] = 0.0;
+            tldr_rod_rest_equilibrium_bounds(cp, ph, m);
         }
     }
     return TLDR_OK;
@@ -161,10 +162,12 @@ tldr_status tldr_build_roll_scheduled(tldr_task *t, const tldr_problem *p, tldr_
     if ((st = tldr_clock_model_create(&made, rods, err)) != TLDR_OK) return st;
     const tldr_model *m = tldr_task_keep(t, &made, err);
     if (!m) return err ? err->code : TLDR_ERR_INVALID;
+    if (p->task.end_at_rest && (st = tldr_rod_rest_equilibrium(t, &cp, &m, err)) != TLDR_OK) return st;
     t->clock_state = m->nx - 1;
     t->has_rods = 1;
     t->rods = cp;
     t->post_solve[t->npost++] = tldr_rod_energy_report;
+    t->post_solve[t->npost++] = tldr_rod_idle_tip_report;
     t->nschedule = n;
     for (int j = 0; j < n; j++) t->schedule[j] = entry[j];
     t->schedule_derived = !p->contact.schedule_given;

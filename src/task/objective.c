@@ -90,5 +90,12 @@ tldr_status tldr_objective_apply(tldr_task *t, tldr_error *err)
         ph->lag_quad[y_index(ph, r)] = t->regularization * unit / s2;
         if (r->kind == TLDR_VAR_CONTROL) ph->rate_quad[r->index] = t->jerk_regularization * unit / s2;
     }
+    /* idle tips near the ground: w * unit * integral hover_i dt / (1 s) (src/model/tip_approach.h) */
+    for (int k = 0; k < t->nroles; k++) {
+        const tldr_task_role *r = &t->role[k];
+        if (r->role != TLDR_ROLE_HOVER) continue;
+        tldr_phase *ph = tldr_ocp_phase(t->spec, r->phase);
+        ph->lag_lin[y_index(ph, r)] += t->hover_weight * unit / r->scale;
+    }
     return TLDR_OK;
 }

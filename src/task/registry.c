@@ -62,6 +62,7 @@ static tldr_status create(tldr_task **out, const tldr_problem *p, tldr_error *er
     t->horizon_s = p->horizon_s;
     t->regularization = p->regularization;
     t->jerk_regularization = p->jerk_regularization;
+    t->hover_weight = p->limits.hover_weight;
     t->clock_state = -1;
     t->target_roll_rad = NAN;
     t->end_at_rest = p->task.end_at_rest;

@@ -38,6 +38,35 @@ void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
     }
 }
 
+/* push_room_i = lambda_i - F_max l_i / TLDR_PUSH_EXTENSION_M <= 0 (bounded in tldr_rod_phase_constraints): a tip
+ * pushes with the actuator's full force only once its rod is out of the shell. At l_i = 0 the rod sits on its end
+ * stop, flush with the shell: a ground force there is the shell's load, split between the two by their stiffness
+ * in a real robot, not by the plan (which would otherwise let a retracted rod carry the weight and lever the sphere
+ * from under its contact point). */
+static tldr_status push_room(tldr_task *t, const tldr_consistent_params *cp, const tldr_model **top, tldr_error *err)
+{
+    const tldr_model *in = *top;
+    const int nz = tldr_model_nz(in), K = cp->K;
+    if (K > TLDR_LINEAR_MAX_OUTPUTS)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "push room: %d rods (at most %d)", K, TLDR_LINEAR_MAX_OUTPUTS);
+    double *a = calloc((size_t)K * (size_t)nz, sizeof(double));
+    if (!a) return tldr_error_set(err, TLDR_ERR_NOMEM, "push room: out of memory");
+    tldr_linear_output defs[TLDR_LINEAR_MAX_OUTPUTS];
+    for (int i = 0; i < K; i++) {
+        double *row = a + (size_t)i * (size_t)nz;
+        row[in->nx + tldr_consistent_iu_lambda(K, i)] = 1.0;
+        row[tldr_consistent_ix_l(K, i)] = -cp->F_max / TLDR_PUSH_EXTENSION_M;
+        defs[i] = (tldr_linear_output){"", "N", row};
+        snprintf(defs[i].name, sizeof defs[i].name, "push_room_%d", i);
+    }
+    tldr_model made;
+    tldr_status st = tldr_linear_outputs_create(&made, in, defs, K, err);
+    free(a);
+    if (st != TLDR_OK) return st;
+    *top = tldr_task_keep(t, &made, err);
+    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+}
+
 tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp,
                                  tldr_support_mode mode, int step, const tldr_model **top, tldr_error *err)
 {
@@ -72,11 +101,12 @@ tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr
         if ((st = tldr_step_clearance_create(&made, *top, cp, mode, 1e-3, err)) != TLDR_OK) return st;
         if (!(*top = tldr_task_keep(t, &made, err))) return err ? err->code : TLDR_ERR_INVALID;
     }
+    /* an idle tip pushes less than a small share of the weight (the hover output, penalised by the objective) */
     st = tldr_tip_approach_create(&made, *top, cp, mode, p->limits.touchdown_time_s, p->limits.touchdown_speed_mps,
-                                  err);
+                                  TLDR_HOVER_FORCE_SHARE * (cp->g > 0 ? cp->M * cp->g : cp->F_max), err);
     if (st != TLDR_OK) return st;
-    *top = tldr_task_keep(t, &made, err);
-    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+    if (!(*top = tldr_task_keep(t, &made, err))) return err ? err->code : TLDR_ERR_INVALID;
+    return push_room(t, cp, top, err);
 }
 
 void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
@@ -162,11 +192,19 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
             ph->c_lo[clear] = 0.0;
             ph->c_scale[clear] = r;
         }
+        const int room = tldr_task_out(m, "push_room_%d", i);
+        if (room >= 0 && !lever) {
+            ph->c_hi[room] = 0.0;
+            ph->c_scale[room] = Mg;
+        }
     }
     /* what the objectives weight (objective.c): actuator forces, positive powers, the rod accelerations */
     for (int i = 0; i < K && st == TLDR_OK; i++) {
         st = tldr_task_add_role(t, phase, TLDR_ROLE_ACTUATOR_FORCE, TLDR_VAR_OUTPUT, tldr_task_out(m, "F_%d", i),
                                 cp->F_max, err);
+        const int hv = tldr_task_out(m, "hover_%d", i);
+        if (st == TLDR_OK && hv >= 0 && p->limits.hover_weight > 0 && !lever)
+            st = tldr_task_add_role(t, phase, TLDR_ROLE_HOVER, TLDR_VAR_OUTPUT, hv, 1.0, err);
         const int pw = tldr_task_out(m, "pos_power_%d", i);
         if (st == TLDR_OK && pw >= 0)
             st = tldr_task_add_role(t, phase, TLDR_ROLE_POSITIVE_POWER, TLDR_VAR_OUTPUT, pw, cp->F_max * cp->v_max,
@@ -237,5 +275,45 @@ void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_pa
         if (o < 0 || !(sides & (1 << k))) continue; /* no rod reaches the ground on that side */
         ph->cf_lo[o] = p->limits.rest_preload * Mg;
         ph->c_scale[o] = Mg;
+    }
+}
+
+tldr_status tldr_rod_rest_equilibrium(tldr_task *t, const tldr_consistent_params *cp, const tldr_model **top,
+                                      tldr_error *err)
+{
+    const tldr_model *in = *top;
+    const int nz = tldr_model_nz(in), K = cp->K, n = K + 1;
+    if (n > TLDR_LINEAR_MAX_OUTPUTS)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "rest equilibrium: %d rods (at most %d)", K,
+                              TLDR_LINEAR_MAX_OUTPUTS - 1);
+    double *a = calloc((size_t)n * (size_t)nz, sizeof(double));
+    if (!a) return tldr_error_set(err, TLDR_ERR_NOMEM, "rest equilibrium: out of memory");
+    tldr_linear_output defs[TLDR_LINEAR_MAX_OUTPUTS];
+    defs[0] = (tldr_linear_output){"rest_theta_ddot", "rad/s^2", a};
+    a[in->nx + tldr_consistent_implicit_iu_theta_ddot(K, TLDR_SUPPORT_ROLL)] = 1.0;
+    for (int i = 0; i < K; i++) {
+        double *row = a + (size_t)(1 + i) * (size_t)nz;
+        row[in->nx + tldr_consistent_iu_ldd(K, i)] = 1.0;
+        defs[1 + i] = (tldr_linear_output){"", "m/s^2", row};
+        snprintf(defs[1 + i].name, sizeof defs[1 + i].name, "rest_ldd_%d", i);
+    }
+    tldr_model made;
+    tldr_status st = tldr_linear_outputs_create(&made, in, defs, n, err);
+    free(a);
+    if (st != TLDR_OK) return st;
+    *top = tldr_task_keep(t, &made, err);
+    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+}
+
+void tldr_rod_rest_equilibrium_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
+{
+    const int o = tldr_model_find(m, TLDR_VAR_OUTPUT, "rest_theta_ddot");
+    if (o < 0) return;
+    ph->cf_lo[o] = ph->cf_hi[o] = 0.0;
+    ph->c_scale[o] = cp->g > 0.0 ? cp->g / cp->r : 1.0;
+    const double a_ref = cp->v_max * cp->v_max / cp->l_max; /* the rods' acceleration scale (docs/ocp.md) */
+    for (int i = 0; i < cp->K; i++) {
+        ph->cf_lo[o + 1 + i] = ph->cf_hi[o + 1 + i] = 0.0;
+        ph->c_scale[o + 1 + i] = a_ref;
     }
 }

@@ -5,6 +5,8 @@
 
 #include "task/builder.h"
 
+#define TLDR_PUSH_EXTENSION_M 3e-4 /* a rod pushes with at most max_force * l / this extension (push_room_i) */
+
 /* Consistent-model parameters from the problem (step geometry included for climbs). */
 void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);
 
@@ -49,6 +51,15 @@ tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp,
 void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
                                  const tldr_model *m, int sides);
 
+/* A roll's end at rest is a static equilibrium of the rods held where they stopped: at the final point the roll
+ * acceleration and every rod's acceleration are zero (outputs "rest_theta_ddot" [rad/s^2] and "rest_ldd_i"
+ * [m/s^2], bounded to 0 by tldr_rod_rest_equilibrium_bounds). Zero velocities alone leave the robot free to start
+ * rolling again the moment the plan ends, e.g. with its centre of mass behind the contact point. Wraps *top (kept
+ * by the task); call before the phase is added. */
+tldr_status tldr_rod_rest_equilibrium(tldr_task *t, const tldr_consistent_params *cp, const tldr_model **top,
+                                      tldr_error *err);
+void tldr_rod_rest_equilibrium_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
+
 /* A climb's quasi-static starting point (climb_guess.c): the task's initial_guess hook. */
 tldr_status tldr_climb_guess(const tldr_task *t, tldr_solution *out, tldr_error *err);
 
@@ -58,6 +69,10 @@ tldr_status tldr_climb_guess(const tldr_task *t, tldr_solution *out, tldr_error 
  * only pushes where it touches), impact (the jumps of E between phases), residual (delta_E minus all of these:
  * what the dynamics miss between the collocation points), and residual_fraction (residual over the integral of
  * |sum F_i ldot_i|). */
+/* Post-solve hook of rod tasks (idle_tip_report.c): the idle-tip integral and its term in the objective, as
+ * findings "idle_tips": "hover_integral_s" [s] and "objective_term" [the objective's unit]. */
+tldr_status tldr_rod_idle_tip_report(const tldr_task *t, const tldr_ocp *ocp, const tldr_solution *sol,
+                                     tldr_findings *f, tldr_error *err);
 tldr_status tldr_rod_energy_report(const tldr_task *t, const tldr_ocp *ocp, const tldr_solution *sol,
                                    tldr_findings *f, tldr_error *err);
 

@@ -29,7 +29,8 @@
 typedef enum tldr_role {
     TLDR_ROLE_ACTUATOR_FORCE = 0, /* an actuator's force [N] (min_effort integrates the sum of squares) */
     TLDR_ROLE_POSITIVE_POWER = 1, /* an actuator's positive mechanical power [W] (min_work integrates the sum) */
-    TLDR_ROLE_SMOOTHED = 2        /* a control kept smooth by the regulariser (rod accelerations) */
+    TLDR_ROLE_SMOOTHED = 2,       /* a control kept smooth by the regulariser (rod accelerations) */
+    TLDR_ROLE_HOVER = 3           /* a dimensionless output whose time integral the objective penalises (idle tips) */
 } tldr_role;
 
 typedef struct tldr_task_role {
@@ -120,6 +121,7 @@ struct tldr_task {
     double horizon_s;            /* the objective's horizon: an upper bound on the final time, or the fixed one */
     double regularization;       /* weights of the smoothing terms (problem keys regularization, jerk_...) */
     double jerk_regularization;
+    double hover_weight;         /* limits.hover_weight: the idle-tip term's weight (objective.c) */
     int clock_state;             /* -1, or the index of a clock state in every phase (model/clock_state.h) */
     int nroles;
     tldr_task_role role[TLDR_TASK_MAX_ROLES];

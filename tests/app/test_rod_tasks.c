@@ -16,6 +16,8 @@
 #include "report/rod_usage.h"
 #include "solve_util.h"
 #include "model/consistent.h"
+#include "model/consistent_implicit.h"
+#include "task/rod_phase.h"
 #include "tap.h"
 
 static const char *base_yaml =
@@ -85,15 +87,28 @@ static void check_at(const solved *rep, double t, int at_point, worst *w)
         const char *nm = m->ops->var_info(m, TLDR_VAR_OUTPUT, j).name;
         double sc = strncmp(nm, "gap", 3) == 0 ? cp->r : strncmp(nm, "lamgap", 6) == 0 ? Mg * cp->r
                   : strncmp(nm, "lam_vt", 6) == 0 ? Mg * cp->v_max : strncmp(nm, "F_", 2) == 0 ? cp->F_max
+                  : strncmp(nm, "land_", 5) == 0 ? cp->v_max : strncmp(nm, "clear_", 6) == 0 ? cp->r
                   : strncmp(nm, "eom_", 4) == 0 ? Mg * cp->r : Mg;
         double c = y[m->nx + j];
         note_out(w, fmax(ph->c_lo[j] - c, c - ph->c_hi[j]), sc, at_point, nm, t);
     }
 }
 
+/* An end at rest is an equilibrium of the rods held where they stopped: the final point's roll and rod
+ * accelerations are zero (without it the leverage roll ended with theta_ddot = -0.049 rad/s^2 and rolled on). */
+static void final_equilibrium(const solved *rep, const char *what)
+{
+    const tldr_phase_solution *ps = &rep->res.final.solution.phases[0];
+    const double *uf = ps->u + (size_t)(ps->npoints - 1) * ps->nu;
+    double acc = fabs(uf[tldr_consistent_implicit_iu_theta_ddot(10, TLDR_SUPPORT_ROLL)]), ldd = 0;
+    for (int i = 0; i < 10; i++) ldd = fmax(ldd, fabs(uf[tldr_consistent_iu_ldd(10, i)]));
+    tap_ok(acc < 1e-8 && ldd < 1e-8, "%s: ends in equilibrium (final theta_ddot %.1e rad/s^2, largest ldd %.1e m/s^2)",
+           what, acc, ldd);
+}
+
 static const char *method = "trapezoid";
 static double reg = 1e-4;
-static int passes = 4;
+static int passes = 6; /* 4 leave the touch-down rows at 4.3e-4 of scale between the points */
 
 static int solve(const char *leverage, tldr_problem *p, solved *rep)
 {
@@ -167,6 +182,20 @@ int main(int argc, char **argv)
         }
         tap_ok(pushing >= 1, "%d rods pushed at some time: the optimiser chose the sequence", pushing);
         tap_ok(peak <= 50.0 * (1 + 1e-6), "peak actuator force %.4f N within max_force", peak);
+        /* a rod pushes with at most max_force * l / 0.3 mm: none carries load from inside the shell */
+        double room = -INFINITY, room_t = 0;
+        for (int q = 0; q < ps->npoints; q++)
+            for (int i = 0; i < 10; i++) {
+                const double lam = ps->u[(size_t)q * ps->nu + tldr_consistent_iu_lambda(10, i)];
+                const double l = ps->x[(size_t)q * ps->nx + tldr_consistent_ix_l(10, i)];
+                if (lam - 50.0 * l / TLDR_PUSH_EXTENSION_M > room) {
+                    room = lam - 50.0 * l / TLDR_PUSH_EXTENSION_M;
+                    room_t = ps->t[q];
+                }
+            }
+        tap_ok(room <= 1e-6 * 25.0 * 9.81, "no push from a retracted rod: lambda_i - F_max l_i / 0.3 mm <= %.2g N at "
+               "t = %.3f s", room, room_t);
+        final_equilibrium(&rep, "rod roll");
     }
     solved_free(&rep);
 
@@ -182,17 +211,18 @@ int main(int argc, char **argv)
         tap_ok(lam_max == 0.0, "no rod ever pushes on the ground (max lambda %.3g N)", lam_max);
         tap_close(ps->x[(size_t)(ps->npoints - 1) * ps->nx], 0.5, 1e-8, "leverage alone reaches the target roll");
         tap_diag("leverage: final time %.6f s", rep.res.final.solution.final_time_s);
+        final_equilibrium(&rep, "leverage roll");
         resample_check(&rep, "leverage roll");
     }
     solved_free(&rep);
 
-    /* min_work: the objective is the smoothed positive actuator work; the exact positive work of the schedule
+    /* min_work (regulariser and idle-tip term off): the objective is the smoothed positive actuator work; the exact positive work of the schedule
      * (trapezoid rule over the points, the transcription's own quadrature) lies between it minus the smoothing
      * bias (at most K delta/2 T) and it */
     {
         const char *work = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
                            "task: {type: roll, target_roll: 0.5}\nobjective: min_work\nhorizon: 4.0\n"
-                           "regularization: 0\ntranscription: {intervals: 16}\n";
+                           "regularization: 0\nlimits: {hover_weight: 0}\ntranscription: {intervals: 16}\n";
         tldr_error err = {0};
         int okp = tldr_problem_parse_string(work, "work", &p, &err) == TLDR_OK;
         int oks = okp && solve_problem(&p, &rep) == TLDR_OK;

@@ -196,7 +196,8 @@ static int solve_scheduled(const char *label, const char *schedule, int N, solve
            c.worst_bound, c.what);
     tap_ok(c.lam_other == 0.0, "%s: only the scheduled rod has lambda > 0 in each phase (others: %.3g N)", label,
            c.lam_other);
-    tap_ok(c.gap_pusher <= 1e-8, "%s: the scheduled rod's gap is 0 in its phase (worst %.2e m)", label, c.gap_pusher);
+    /* 1e-7 m: Ipopt's tolerance on the scaled gap equality (measured 1.4e-8 m with the push-room rows) */
+    tap_ok(c.gap_pusher <= 1e-7, "%s: the scheduled rod's gap is 0 in its phase (worst %.2e m)", label, c.gap_pusher);
     tap_ok(c.lam_pusher > 1.0, "%s: the scheduled rods did push (peak %.2f N)", label, c.lam_pusher);
     tap_diag("%s: objective %.9f, final time %.6f s, %d iterations, %.2f s Ipopt", label, s->objective,
              s->final_time_s, rep->res.record.iterations, rep->res.record.solve_seconds);
@@ -256,13 +257,14 @@ int main(void)
     tap_diag("objectives [s]: scheduled auto %.9f, [0, 9] %.9f, [0, none] %.9f; implicit cold %.9f (%d iterations), "
              "implicit warm %.9f (%d iterations + %d scheduled)", obj_auto, obj_09, obj_coast, obj_cold, it_cold,
              obj_warm, it_warm, it_sched);
-    /* Measured at N = 20: scheduled 2.988948 s, implicit cold 3.621968 (+21 %), warm 4.039059 (+11.5 % over the
-     * cold one: from the scheduled solution, whose switches fall between this mesh's points, Ipopt ends in another
-     * local optimum). On the same 80 intervals as the scheduled solve the implicit cold optimum is 3.095539 s
-     * (+3.6 %): the gap is the mesh quantisation of the switches. Pinned: scheduled <= implicit cold <= 1.25
-     * scheduled, warm <= 1.40 scheduled (measured +35 %) and within 1.15 of cold. */
-    tap_ok(obj_auto <= obj_cold * (1 + 1e-3) && obj_cold <= 1.25 * obj_auto,
-           "scheduled %.6f <= implicit cold %.6f <= 1.25 scheduled", obj_auto, obj_cold);
+    /* Measured at N = 20 (with the idle-tip term and the push room): scheduled 3.065249 s, implicit cold 3.880477
+     * (+26.6 %), warm 4.098956 (+5.6 % over the cold one: from the scheduled solution, whose switches fall between
+     * this mesh's points, Ipopt ends in another local optimum). Before those rows: 2.988948, 3.621968 (+21 %),
+     * 4.039059; on the same 80 intervals as the scheduled solve the implicit cold optimum was 3.095539 s (+3.6 %):
+     * the gap is mostly the mesh quantisation of the switches. Pinned: scheduled <= implicit cold <= 1.30
+     * scheduled, warm <= 1.40 scheduled (measured +34 %) and within 1.15 of cold. */
+    tap_ok(obj_auto <= obj_cold * (1 + 1e-3) && obj_cold <= 1.30 * obj_auto,
+           "scheduled %.6f <= implicit cold %.6f <= 1.30 scheduled", obj_auto, obj_cold);
     tap_ok(obj_auto <= obj_warm * (1 + 1e-3) && obj_warm <= 1.40 * obj_auto,
            "scheduled %.6f <= implicit warm %.6f <= 1.40 scheduled", obj_auto, obj_warm);
     tap_ok(obj_warm <= obj_cold * 1.15, "implicit warm %.6f within 1.15 of cold %.6f (%+.2e)", obj_warm, obj_cold,

@@ -1,6 +1,6 @@
 /* Replays the committed optima of the shipped rod problems (results/<name>/schedule.csv with problems/<name>.yaml)
- * through the plant, reports each verdict with its deviations, and measures the CPU time of one replay (median of
- * three). Suite `slow`: a few seconds. Usage: test_sim_shipped SOURCE_ROOT [OUTDIR] (OUTDIR: write simulation.csv,
+ * through the plant, reports each verdict with its deviations (roll must verify), and measures the CPU time of one
+ * replay (median of three). Suite `slow`: a few seconds. Usage: test_sim_shipped SOURCE_ROOT [OUTDIR] (OUTDIR: write simulation.csv,
  * the verification JSON and verify.svg of each problem there). */
 #include <math.h>
 #include <stdio.h>
@@ -42,7 +42,9 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static void replay(const char *root, const char *name, const char *outdir)
+/* must_verify: the shipped schedule is expected to pass the referee (a regression test for the formulation's
+ * robustness terms); the others are only reported. */
+static void replay(const char *root, const char *name, int must_verify, const char *outdir)
 {
     char path[1024], msg[512];
     tldr_problem prob;
@@ -95,7 +97,8 @@ static void replay(const char *root, const char *name, const char *outdir)
             tap_ok(v->completed && isfinite(v->energy_residual_J) && v->steps > 0,
                    "%s: replay of %.3f s completes (%ld steps, %ld rhs, %ld Jacobians, %ld root events, %ld restarts)",
                    name, task.t_final_s, v->steps, v->rhs_evals, v->jac_evals, v->root_events, v->restarts);
-            tap_diag("%s: %s", name, v->verdict);
+            if (must_verify) tap_ok(v->verified, "%s: the shipped schedule verifies (%s)", name, v->verdict);
+            else tap_diag("%s: %s", name, v->verdict);
             double track = 0.0, Fm = 0.0;
             int rt = 0;
             for (int i = 0; i < cp.K; i++) {
@@ -142,6 +145,7 @@ int main(int argc, char **argv)
         return tap_done();
     }
     const char *names[] = {"roll", "leverage", "obstacle"};
-    for (int k = 0; k < 3; k++) replay(argv[1], names[k], argc > 2 ? argv[2] : NULL);
+    const int must_verify[] = {1, 0, 0};
+    for (int k = 0; k < 3; k++) replay(argv[1], names[k], must_verify[k], argc > 2 ? argv[2] : NULL);
     return tap_done();
 }
