@@ -48,7 +48,8 @@ tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_resul
     tldr_schedule *schedule = NULL;
     tldr_status st = tldr_schedule_create(&schedule, res->final.ocp, &res->final.solution, err);
     r.schedule = schedule;
-    if (st == TLDR_OK && t->has_rods && want) {
+    /* the firmware table: written when export.enabled, and what the plant replays (the player reads it) */
+    if (st == TLDR_OK && t->has_rods && want && (want->write_export || want->verify)) {
         st = tldr_export_plan_create(&plan, t, r.schedule, err);
         if (st == TLDR_OK) st = tldr_export_build(&table, tldr_export_plan_source(plan), &want->exporting, err);
         if (st != TLDR_OK) tldr_error_prefix(err, "export: ");

@@ -311,13 +311,14 @@ int main(void)
            e_warm, e_cold, e_warm / e_cold - 1);
     tap_ok(ie_warm + ie_sched < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
            "(%d + %d < %d)", ie_sched, ie_warm, ie_cold);
-    /* through tldr_app_solve, the CLI's entry point: scheduled, then mesh refinement until every constraint holds
-     * within 1e-4 of its scale between the points (measured: 6 passes, 80 -> 140 intervals, 9.9e-5, objective
-     * 2.98895 -> 2.97710 s; the touch-down rows land_i need the passes after the third) */
+    /* scheduled, then mesh refinement until every constraint holds within 1e-4 of its scale between the points
+     * (measured: 9 passes, 80 -> 202 intervals, 9.9e-5, objective 3.06525 -> 3.05026 s, 103 s CPU; after 6 passes
+     * the dynamics between the points were still 5.6e-4 off. Before the push-room and idle-tip rows: 6 passes,
+     * 80 -> 140, 2.98895 -> 2.97710 s) */
     {
         const char *refined = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
                               "task: {type: roll, target_roll: 0.5}\nhorizon: 60\n"
-                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 6}\n";
+                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 9}\n";
         tldr_problem pr;
         tldr_error e2 = {0};
         int okp = tldr_problem_parse_string(refined, "refined", &pr, &e2) == TLDR_OK;
