@@ -11,6 +11,7 @@ tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N,
         memset(u, 0, sizeof *u);
         const int il = tldr_schedule_findf(s, "lambda_%d", i), iF = tldr_schedule_findf(s, "F_%d", i);
         const int ie = tldr_schedule_findf(s, "l_%d", i);
+        const int ig = tldr_schedule_findf(s, "gap_%d", i), iv = tldr_schedule_findf(s, "vn_%d", i);
         if (il < 0 || iF < 0 || ie < 0)
             return tldr_error_set(err, TLDR_ERR_INVALID, "report: rod %d not in the schedule", i);
         for (int p = 0; p < tldr_schedule_nphases(s); p++) {
@@ -25,6 +26,11 @@ tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N,
                 if (now && !on && u->ncontacts < TLDR_MAX_CONTACTS) u->start_s[u->ncontacts++] = t;
                 if (now && u->ncontacts) u->end_s[u->ncontacts - 1] = t;
                 on = now;
+                if (ig >= 0 && iv >= 0 && q > 0 && tldr_schedule_value(s, p, q, ig) <= TLDR_TOUCHDOWN_GAP_M &&
+                    tldr_schedule_value(s, p, q - 1, ig) > TLDR_TOUCHDOWN_GAP_M) {
+                    u->ntouchdowns++;
+                    u->touchdown_speed_mps = fmax(u->touchdown_speed_mps, -tldr_schedule_value(s, p, q, iv));
+                }
             }
         }
     }

@@ -12,7 +12,12 @@ typedef struct tldr_rod_usage {
     int ncontacts;
     double start_s[TLDR_MAX_CONTACTS], end_s[TLDR_MAX_CONTACTS];
     double peak_force_N, peak_lambda_N, max_extension_m;
+    int ntouchdowns;           /* points where the tip reaches the ground (gap <= TLDR_TOUCHDOWN_GAP_M after a point
+                                  above it) */
+    double touchdown_speed_mps; /* the fastest of them, -vn_i at that point (0 without touch-downs or vn_i) */
 } tldr_rod_usage;
+
+#define TLDR_TOUCHDOWN_GAP_M 1e-4 /* a tip within 0.1 mm of the ground is on it, for the report */
 
 tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N, tldr_rod_usage *usage,
                               tldr_error *err);

@@ -159,8 +159,9 @@ static void write_rods(FILE *f, const tldr_report *r, tldr_error *err)
     fputc('[', f);
     for (int i = 0; i < cp->K; i++) {
         fprintf(f, "%s\n    {\"rod\": %d, \"peak_force_N\": %.6g, \"peak_lambda_N\": %.6g, \"max_extension_m\": %.6g, "
-                   "\"contacts_s\": [",
-                i ? "," : "", i, use[i].peak_force_N, use[i].peak_lambda_N, use[i].max_extension_m);
+                   "\"touchdowns\": %d, \"touchdown_speed_mps\": %.6g, \"contacts_s\": [",
+                i ? "," : "", i, use[i].peak_force_N, use[i].peak_lambda_N, use[i].max_extension_m,
+                use[i].ntouchdowns, use[i].touchdown_speed_mps);
         for (int c = 0; c < use[i].ncontacts; c++)
             fprintf(f, "%s[%.4f, %.4f]", c ? ", " : "", use[i].start_s[c], use[i].end_s[c]);
         fprintf(f, "]}");

@@ -181,6 +181,16 @@ int main(int argc, char **argv)
             peak = fmax(peak, use[i].peak_force_N);
         }
         tap_ok(pushing >= 1, "%d rods pushed at some time: the optimiser chose the sequence", pushing);
+        /* soft touch-downs at the points: -vn_i <= touchdown_speed + gap / touchdown_time (0.02 m/s, 0.1 s) at a
+         * gap of at most TLDR_TOUCHDOWN_GAP_M */
+        int landings = 0;
+        double v_td = 0;
+        for (int i = 0; i < 10; i++) {
+            landings += use[i].ntouchdowns;
+            v_td = fmax(v_td, use[i].touchdown_speed_mps);
+        }
+        tap_ok(landings >= 1 && v_td <= 0.02 + TLDR_TOUCHDOWN_GAP_M / 0.1 + 1e-6,
+               "%d touch-downs reported, the fastest at %.4f m/s", landings, v_td);
         tap_ok(peak <= 50.0 * (1 + 1e-6), "peak actuator force %.4f N within max_force", peak);
         /* a rod pushes with at most max_force * l / 0.3 mm: none carries load from inside the shell */
         double room = -INFINITY, room_t = 0;
