@@ -1,4 +1,4 @@
 # The climb gallery (cases.txt): 21 climbs solved from scratch by the CLI, each checked against its outcome.
-# Slow: about 10 min of CPU on a 2-core machine (15 min of wall time with the other suites running).
+# Slow: 25 min of wall time on a 2-core machine in a fresh-clone CI run (earth-16-s20-h75-f300 alone about 10 min).
 test('climb_gallery', find_program('run_gallery.sh'), args : [tldropt_exe, meson.project_source_root()],
   protocol : 'tap', suite : 'slow', timeout : 3600)
