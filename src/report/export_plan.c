@@ -2,8 +2,22 @@
 #include "report/export_plan.h"
 
 #include <math.h>
+
+#include "report/rod_usage.h"
 #include <stdlib.h>
 #include <string.h>
+
+/* A rod whose tip the plan has in the air at point q (gap > TLDR_TOUCHDOWN_GAP_M) and pushing on the ground at
+ * q + 1: the trapezoid interpolant ramps the contact force in over the interval while the tip is still in the air,
+ * and an actuator driven by that ramp brings its tip down early and fast. The force feed-forward is held at point
+ * q's (the rod in the air) over the interval and steps at q + 1, an event of the table. */
+typedef struct touchdown_hold {
+    int rod, phase;
+    double t0_s, t1_s; /* points q and q + 1 */
+    double force_N;    /* F_i at point q */
+} touchdown_hold;
+
+#define TLDR_EXPORT_PLAN_MAX_EVENTS TLDR_EXPORT_MAX_EVENTS
 
 struct tldr_export_plan {
     tldr_export_source src;
@@ -11,8 +25,10 @@ struct tldr_export_plan {
     int K;
     double contact_N;
     int theta, l[TLDR_EXPORT_MAX_RODS], ldot[TLDR_EXPORT_MAX_RODS], F[TLDR_EXPORT_MAX_RODS], lam[TLDR_EXPORT_MAX_RODS];
-    double event_t[TLDR_TASK_MAX_PHASES];
-    const char *event_what[TLDR_TASK_MAX_PHASES];
+    double event_t[TLDR_EXPORT_PLAN_MAX_EVENTS];
+    const char *event_what[TLDR_EXPORT_PLAN_MAX_EVENTS];
+    touchdown_hold *holds;
+    int nholds;
     double *knots;
     double *values; /* one schedule row */
 };
@@ -21,6 +37,7 @@ void tldr_export_plan_free(tldr_export_plan *p)
 {
     if (!p) return;
     free(p->knots);
+    free(p->holds);
     free(p->values);
     free(p);
 }
@@ -53,6 +70,57 @@ static tldr_status eval(void *ctx, double t_s, int side, tldr_export_sample *out
         out->ldot_mps[i] = v[p->ldot[i]];
         out->force_N[i] = v[p->F[i]];
         out->contact[i] = v[p->lam[i]] > p->contact_N;
+    }
+    for (int h = 0; h < p->nholds; h++) {
+        const touchdown_hold *d = &p->holds[h];
+        if (d->phase == ph && t_s > d->t0_s && (t_s < d->t1_s || (t_s == d->t1_s && side < 0))) {
+            out->force_N[d->rod] = d->force_N;
+            out->contact[d->rod] = 0;
+        }
+    }
+    return TLDR_OK;
+}
+
+/* 1 when t_s is already an event. */
+static int has_event(const tldr_export_plan *p, int ne, double t_s)
+{
+    for (int e = 0; e < ne; e++)
+        if (p->event_t[e] == t_s) return 1;
+    return 0;
+}
+
+/* The touch-down holds of every rod, and an event at each step that is not one yet. The table has room for
+ * TLDR_EXPORT_MAX_EVENTS events; a hold beyond that is refused rather than smeared over a tick. */
+static tldr_status find_touchdown_holds(tldr_export_plan *p, const tldr_schedule *s, int *ne, tldr_error *err)
+{
+    int cap = 0;
+    for (int ph = 0; ph < tldr_schedule_nphases(s); ph++) cap += tldr_schedule_npoints(s, ph) * p->K;
+    p->holds = malloc(sizeof *p->holds * (size_t)(cap > 0 ? cap : 1));
+    if (!p->holds) return tldr_error_set(err, TLDR_ERR_NOMEM, "export: out of memory");
+    for (int i = 0; i < p->K; i++) {
+        const int ig = tldr_schedule_findf(s, "gap_%d", i);
+        if (ig < 0) continue; /* no tip gap in this model: nothing to hold */
+        for (int ph = 0; ph < tldr_schedule_nphases(s); ph++) {
+            if (!tldr_schedule_has(s, ph, ig)) continue;
+            for (int q = 0; q + 1 < tldr_schedule_npoints(s, ph); q++) {
+                if (!(tldr_schedule_value(s, ph, q, ig) > TLDR_TOUCHDOWN_GAP_M &&
+                      tldr_schedule_value(s, ph, q + 1, ig) <= TLDR_TOUCHDOWN_GAP_M &&
+                      tldr_schedule_value(s, ph, q + 1, p->lam[i]) > p->contact_N))
+                    continue;
+                const double t1 = tldr_schedule_time(s, ph, q + 1);
+                if (!has_event(p, *ne, t1)) {
+                    if (*ne == TLDR_EXPORT_PLAN_MAX_EVENTS)
+                        return tldr_error_set(err, TLDR_ERR_INPUT,
+                                              "export: more than %d touch-downs and phase boundaries (rod %d at "
+                                              "t = %.4f s); the table has no room for their force steps",
+                                              TLDR_EXPORT_PLAN_MAX_EVENTS, i, t1);
+                    p->event_t[*ne] = t1;
+                    p->event_what[(*ne)++] = "touch-down";
+                }
+                p->holds[p->nholds++] = (touchdown_hold){i, ph, tldr_schedule_time(s, ph, q), t1,
+                                                         tldr_schedule_value(s, ph, q, p->F[i])};
+            }
+        }
     }
     return TLDR_OK;
 }
@@ -95,6 +163,11 @@ tldr_status tldr_export_plan_create(tldr_export_plan **out, const tldr_task *t, 
     for (int ph = 1; ph < sol->nphases; ph++) {
         p->event_t[ne] = sol->phases[ph].t0_s;
         p->event_what[ne++] = t->phase[ph].entry ? t->phase[ph].entry : "phase boundary";
+    }
+    tldr_status st = find_touchdown_holds(p, s, &ne, err);
+    if (st != TLDR_OK) {
+        tldr_export_plan_free(p);
+        return st;
     }
     p->src = (tldr_export_source){t->info.name, p->K, 0.0, sol->final_time_s, ne, p->event_t, p->event_what, nk,
                                   p->knots, cp->l_max, cp->v_max, cp->F_max, eval, p};

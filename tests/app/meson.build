@@ -23,3 +23,5 @@ test('shipped', executable('test_shipped', 'test_shipped.c', include_directories
   timeout : 1200)
 test('scheduled', executable('test_scheduled', 'test_scheduled.c', include_directories : test_inc,
   dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 600)
+test('touchdown_hold', executable('test_touchdown_hold', 'test_touchdown_hold.c', include_directories : test_inc,
+  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 60)
