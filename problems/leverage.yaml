@@ -7,7 +7,10 @@ robot:
   inertia: 1.6             # kg m^2 (paper)
   rods:
     count: 10
-    phase: 0.0
+    phase: 0.3141592653589793 # rad = pi/10, half the rods' spacing: the sphere starts between two feet. Measured from
+                           # phase 0 (a retracted foot flush under the resting sphere): the plan (7.50388 s) fails its
+                           # replay, 0.264 rad past the target, because the plant's flush foot shares the sphere's load
+                           # and pushes it as it rolls off (docs/simulation.md); from here it verifies
     moving_mass: 0.1       # kg per rod (paper's m_lever)
     stroke: 0.1            # m (paper's l_max)
     max_speed: 0.1         # m/s

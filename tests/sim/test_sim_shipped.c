@@ -1,5 +1,5 @@
 /* Replays the committed optima of the shipped rod problems (results/<name>/schedule.csv with problems/<name>.yaml)
- * through the plant, reports each verdict with its deviations (roll must verify), and measures the CPU time of one
+ * through the plant, reports each verdict with its deviations (roll and leverage must verify), and measures the CPU time of one
  * replay (median of three). Suite `slow`: a few seconds. Usage: test_sim_shipped SOURCE_ROOT [OUTDIR] (OUTDIR: write simulation.csv,
  * the verification JSON and verify.svg of each problem there). */
 #include <math.h>
@@ -145,7 +145,7 @@ int main(int argc, char **argv)
         return tap_done();
     }
     const char *names[] = {"roll", "leverage", "obstacle"};
-    const int must_verify[] = {1, 0, 0};
+    const int must_verify[] = {1, 1, 0};
     for (int k = 0; k < 3; k++) replay(argv[1], names[k], must_verify[k], argc > 2 ? argv[2] : NULL);
     return tap_done();
 }
