@@ -19,7 +19,13 @@ tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N,
             int on = u->ncontacts > 0 && p > 0 && u->end_s[u->ncontacts - 1] >= tldr_schedule_time(s, p, 0);
             for (int q = 0; q < tldr_schedule_npoints(s, p); q++) {
                 const double lam = tldr_schedule_value(s, p, q, il), t = tldr_schedule_time(s, p, q);
-                u->peak_lambda_N = fmax(u->peak_lambda_N, lam);
+                const double gap = ig >= 0 ? tldr_schedule_value(s, p, q, ig) : NAN;
+                if (!(gap > TLDR_TOUCHDOWN_GAP_M)) u->peak_lambda_N = fmax(u->peak_lambda_N, lam);
+                else if (lam > u->distant_lambda_N) {
+                    u->distant_lambda_N = lam;
+                    u->distant_gap_m = gap;
+                    u->distant_at_s = t;
+                }
                 u->peak_force_N = fmax(u->peak_force_N, fabs(tldr_schedule_value(s, p, q, iF)));
                 u->max_extension_m = fmax(u->max_extension_m, tldr_schedule_value(s, p, q, ie));
                 const int now = lam > threshold_N;

@@ -7,11 +7,15 @@
 #define TLDR_MAX_CONTACTS 16
 
 /* Time intervals with a contact force lambda_i above threshold_N (over all phases, joined across boundaries), peak
- * |F_i|, peak lambda_i and the largest extension. */
+ * |F_i|, peak lambda_i and the largest extension. The relaxed complementarity lets a plan put a small force on a tip
+ * that is microns off the ground; peak_lambda_N counts only points whose gap is within TLDR_TOUCHDOWN_GAP_M (every
+ * point where the model has no gap), and distant_lambda_N is the largest lambda_i at a point above that: the force
+ * at a distance left in the plan. */
 typedef struct tldr_rod_usage {
     int ncontacts;
     double start_s[TLDR_MAX_CONTACTS], end_s[TLDR_MAX_CONTACTS];
     double peak_force_N, peak_lambda_N, max_extension_m;
+    double distant_lambda_N, distant_gap_m, distant_at_s; /* at that point: its gap and time (0 when none) */
     int ntouchdowns;           /* points where the tip reaches the ground (gap <= TLDR_TOUCHDOWN_GAP_M after a point
                                   above it) */
     double touchdown_speed_mps; /* the fastest of them, -vn_i at that point (0 without touch-downs or vn_i) */

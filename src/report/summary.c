@@ -155,13 +155,17 @@ static void write_rods(FILE *f, const tldr_report *r, tldr_error *err)
     if (tldr_rod_usage_of(r->schedule, cp->K, threshold, use, err) != TLDR_OK) return;
     key(f, "contact_threshold_N");
     fprintf(f, "%.6g", threshold);
+    key(f, "contact_gap_tol_m"); /* peak_lambda_N counts points within this of the ground, distant_* the others */
+    fprintf(f, "%.6g", TLDR_TOUCHDOWN_GAP_M);
     key(f, "rods");
     fputc('[', f);
     for (int i = 0; i < cp->K; i++) {
         fprintf(f, "%s\n    {\"rod\": %d, \"peak_force_N\": %.6g, \"peak_lambda_N\": %.6g, \"max_extension_m\": %.6g, "
+                   "\"distant_lambda_N\": %.6g, \"distant_gap_m\": %.6g, \"distant_at_s\": %.6g, "
                    "\"touchdowns\": %d, \"touchdown_speed_mps\": %.6g, \"contacts_s\": [",
                 i ? "," : "", i, use[i].peak_force_N, use[i].peak_lambda_N, use[i].max_extension_m,
-                use[i].ntouchdowns, use[i].touchdown_speed_mps);
+                use[i].distant_lambda_N, use[i].distant_gap_m, use[i].distant_at_s, use[i].ntouchdowns,
+                use[i].touchdown_speed_mps);
         for (int c = 0; c < use[i].ncontacts; c++)
             fprintf(f, "%s[%.4f, %.4f]", c ? ", " : "", use[i].start_s[c], use[i].end_s[c]);
         fprintf(f, "]}");

@@ -25,3 +25,5 @@ test('scheduled', executable('test_scheduled', 'test_scheduled.c', include_direc
   dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 600)
 test('touchdown_hold', executable('test_touchdown_hold', 'test_touchdown_hold.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 60)
+test('rod_usage', executable('test_rod_usage', 'test_rod_usage.c', include_directories : test_inc,
+  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 60)
