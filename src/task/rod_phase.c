@@ -38,6 +38,19 @@ void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp)
     }
 }
 
+/* Stacks the linear outputs defs[0..n) on *top, frees their coefficient block a (owned by the caller until now,
+ * whatever happens) and keeps the new model in the task, which then is *top. */
+static tldr_status keep_linear_outputs(tldr_task *t, const tldr_model **top, const tldr_linear_output *defs, int n,
+                                       double *a, tldr_error *err)
+{
+    tldr_model made;
+    tldr_status st = tldr_linear_outputs_create(&made, *top, defs, n, err);
+    free(a);
+    if (st != TLDR_OK) return st;
+    *top = tldr_task_keep(t, &made, err);
+    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+}
+
 /* push_room_i = lambda_i - F_max l_i / TLDR_PUSH_EXTENSION_M <= 0 (bounded in tldr_rod_phase_constraints): a tip
  * pushes with the actuator's full force only once its rod is out of the shell. At l_i = 0 the rod sits on its end
  * stop, flush with the shell: a ground force there is the shell's load, split between the two by their stiffness
@@ -59,12 +72,7 @@ static tldr_status push_room(tldr_task *t, const tldr_consistent_params *cp, con
         defs[i] = (tldr_linear_output){"", "N", row};
         snprintf(defs[i].name, sizeof defs[i].name, "push_room_%d", i);
     }
-    tldr_model made;
-    tldr_status st = tldr_linear_outputs_create(&made, in, defs, K, err);
-    free(a);
-    if (st != TLDR_OK) return st;
-    *top = tldr_task_keep(t, &made, err);
-    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+    return keep_linear_outputs(t, top, defs, K, a, err);
 }
 
 tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp,
@@ -257,12 +265,7 @@ tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp,
         *sides |= 1 << side;
     }
     const tldr_linear_output defs[2] = {{"stance_front", "N", a}, {"stance_back", "N", a + nz}};
-    tldr_model made;
-    tldr_status st = tldr_linear_outputs_create(&made, in, defs, 2, err);
-    free(a);
-    if (st != TLDR_OK) return st;
-    *top = tldr_task_keep(t, &made, err);
-    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+    return keep_linear_outputs(t, top, defs, 2, a, err);
 }
 
 void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
@@ -297,12 +300,7 @@ tldr_status tldr_rod_rest_equilibrium(tldr_task *t, const tldr_consistent_params
         defs[1 + i] = (tldr_linear_output){"", "m/s^2", row};
         snprintf(defs[1 + i].name, sizeof defs[1 + i].name, "rest_ldd_%d", i);
     }
-    tldr_model made;
-    tldr_status st = tldr_linear_outputs_create(&made, in, defs, n, err);
-    free(a);
-    if (st != TLDR_OK) return st;
-    *top = tldr_task_keep(t, &made, err);
-    return *top ? TLDR_OK : err ? err->code : TLDR_ERR_INVALID;
+    return keep_linear_outputs(t, top, defs, n, a, err);
 }
 
 void tldr_rod_rest_equilibrium_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
