@@ -17,16 +17,14 @@ typedef struct touchdown_hold {
     double force_N;    /* F_i at point q */
 } touchdown_hold;
 
-#define TLDR_EXPORT_PLAN_MAX_EVENTS TLDR_EXPORT_MAX_EVENTS
-
 struct tldr_export_plan {
     tldr_export_source src;
     tldr_schedule *s;
     int K;
     double contact_N;
     int theta, l[TLDR_EXPORT_MAX_RODS], ldot[TLDR_EXPORT_MAX_RODS], F[TLDR_EXPORT_MAX_RODS], lam[TLDR_EXPORT_MAX_RODS];
-    double event_t[TLDR_EXPORT_PLAN_MAX_EVENTS];
-    const char *event_what[TLDR_EXPORT_PLAN_MAX_EVENTS];
+    double event_t[TLDR_EXPORT_MAX_EVENTS];
+    const char *event_what[TLDR_EXPORT_MAX_EVENTS];
     touchdown_hold *holds;
     int nholds;
     double *knots;
@@ -103,17 +101,16 @@ static tldr_status find_touchdown_holds(tldr_export_plan *p, const tldr_schedule
         for (int ph = 0; ph < tldr_schedule_nphases(s); ph++) {
             if (!tldr_schedule_has(s, ph, ig)) continue;
             for (int q = 0; q + 1 < tldr_schedule_npoints(s, ph); q++) {
-                if (!(tldr_schedule_value(s, ph, q, ig) > TLDR_TOUCHDOWN_GAP_M &&
-                      tldr_schedule_value(s, ph, q + 1, ig) <= TLDR_TOUCHDOWN_GAP_M &&
-                      tldr_schedule_value(s, ph, q + 1, p->lam[i]) > p->contact_N))
+                if (!tldr_rod_lands_at(s, ph, q + 1, ig) ||
+                    !(tldr_schedule_value(s, ph, q + 1, p->lam[i]) > p->contact_N))
                     continue;
                 const double t1 = tldr_schedule_time(s, ph, q + 1);
                 if (!has_event(p, *ne, t1)) {
-                    if (*ne == TLDR_EXPORT_PLAN_MAX_EVENTS)
+                    if (*ne == TLDR_EXPORT_MAX_EVENTS)
                         return tldr_error_set(err, TLDR_ERR_INPUT,
                                               "export: more than %d touch-downs and phase boundaries (rod %d at "
                                               "t = %.4f s); the table has no room for their force steps",
-                                              TLDR_EXPORT_PLAN_MAX_EVENTS, i, t1);
+                                              TLDR_EXPORT_MAX_EVENTS, i, t1);
                     p->event_t[*ne] = t1;
                     p->event_what[(*ne)++] = "touch-down";
                 }

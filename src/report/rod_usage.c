@@ -32,8 +32,7 @@ tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N,
                 if (now && !on && u->ncontacts < TLDR_MAX_CONTACTS) u->start_s[u->ncontacts++] = t;
                 if (now && u->ncontacts) u->end_s[u->ncontacts - 1] = t;
                 on = now;
-                if (ig >= 0 && iv >= 0 && q > 0 && tldr_schedule_value(s, p, q, ig) <= TLDR_TOUCHDOWN_GAP_M &&
-                    tldr_schedule_value(s, p, q - 1, ig) > TLDR_TOUCHDOWN_GAP_M) {
+                if (iv >= 0 && tldr_rod_lands_at(s, p, q, ig)) {
                     u->ntouchdowns++;
                     u->touchdown_speed_mps = fmax(u->touchdown_speed_mps, -tldr_schedule_value(s, p, q, iv));
                 }

@@ -23,6 +23,14 @@ typedef struct tldr_rod_usage {
 
 #define TLDR_TOUCHDOWN_GAP_M 1e-4 /* a tip within 0.1 mm of the ground is on it, for the report */
 
+/* 1 when the tip whose gap is column ig lands at point q of phase p: above TLDR_TOUCHDOWN_GAP_M at q - 1, within
+ * it at q. Shared by the report's touch-downs and the export's force holds. */
+static inline int tldr_rod_lands_at(const tldr_schedule *s, int p, int q, int ig)
+{
+    return ig >= 0 && q > 0 && tldr_schedule_value(s, p, q - 1, ig) > TLDR_TOUCHDOWN_GAP_M &&
+           tldr_schedule_value(s, p, q, ig) <= TLDR_TOUCHDOWN_GAP_M;
+}
+
 tldr_status tldr_rod_usage_of(const tldr_schedule *s, int K, double threshold_N, tldr_rod_usage *usage,
                               tldr_error *err);
 
