@@ -13,10 +13,10 @@ typedef struct clear_data {
     char names[TLDR_CONSISTENT_MAX_RODS][24];
 } clear_data;
 
-double tldr_step_clearance_of(double tx, double ty, double x_e, double h, double delta)
+double tldr_step_clearance_of(double tx, double ty, double l, double x_e, double h, double delta)
 {
     const double a = x_e - tx, b = ty - h;
-    return a + b + sqrt((a - b) * (a - b) + delta * delta);
+    return a + b + sqrt((a - b) * (a - b) + delta * delta) - delta * (1.0 - exp(-l / TLDR_STEP_CLEAR_EXTENDED_M));
 }
 
 /* Rod i's tip and its derivatives in (theta, l_i): value v, gradient g = (d/dtheta, d/dl), Hessian
@@ -50,7 +50,8 @@ static tip_jet tip(const clear_data *d, double theta, double l, int i)
 /* Clearance of rod i: value, gradient (theta, l) and Hessian (tt, tl, ll). */
 static double clearance(const clear_data *d, const double *x, int i, double g[2], double H[3])
 {
-    const tip_jet t = tip(d, x[0], x[tldr_consistent_ix_l(d->K, i)], i);
+    const double l = x[tldr_consistent_ix_l(d->K, i)];
+    const tip_jet t = tip(d, x[0], l, i);
     const double a = d->x_e - t.x, b = t.y - d->h, dd = a - b, s = sqrt(dd * dd + d->delta * d->delta);
     const double q = dd / s, k = d->delta * d->delta / (s * s * s);
     for (int j = 0; j < 2; j++) {
@@ -63,7 +64,11 @@ static double clearance(const clear_data *d, const double *x, int i, double g[2]
         const double ha = -t.hx[e], hb = t.hy[e];
         H[e] = ha + hb + q * (ha - hb) + k * (ga[pi[e]] - gb[pi[e]]) * (ga[pj[e]] - gb[pj[e]]);
     }
-    return a + b + s;
+    /* the corner allowance's fade: - delta (1 - e^(-l/L)) */
+    const double L = TLDR_STEP_CLEAR_EXTENDED_M, fade = d->delta * exp(-l / L);
+    g[1] -= fade / L;
+    H[2] += fade / (L * L);
+    return a + b + s - (d->delta - fade);
 }
 
 static tldr_var_info var_info(const tldr_model *m, tldr_var_kind kind, int i)

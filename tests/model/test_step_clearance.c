@@ -1,7 +1,7 @@
 /* Step-clearance wrapper (src/model/step_clearance.h) around the implicit consistent model in modes R and E:
  * exact derivatives vs finite differences at random points (tight masks), the values against the tip geometry
  * computed here, and the sign convention: >= 0 exactly when the tip is outside the step, up to delta/2 inside its
- * corner. */
+ * corner for a retracted rod and (delta/2) e^(-l/5 mm) for one extended l. */
 #include <math.h>
 #include <stdio.h>
 
@@ -44,7 +44,7 @@ int main(void)
         fd_tally_init(&t, &m);
         double x[64] = {0}, u[64] = {0}, w[256], y[256];
         double worst_val = 0;
-        int sign_ok = 1, checked = 0;
+        int sign_ok = 1, checked = 0, extended = 0, extended_in = 0;
         for (int trial = 0; trial < 200; trial++) {
             x[0] = mode ? tldr_consistent_edge_theta(&p) + urand(&s, -0.2, 0.6) : urand(&s, -1, 2);
             for (int i = 1; i < m.nx; i++) x[i] = urand(&s, -0.5, 0.5);
@@ -67,13 +67,17 @@ int main(void)
                 const double z = x[0] + p.phase + TLDR_TWO_PI * i / p.K, rho = p.r + x[tldr_consistent_ix_l(p.K, i)];
                 const double tx = cx - rho * sin(z), ty = cy - rho * cos(z);
                 const double v = y[m.nx + inner.nc + i];
-                worst_val = fmax(worst_val, fabs(v - tldr_step_clearance_of(tx, ty, p.x_e, p.h, delta)));
+                const double l = x[tldr_consistent_ix_l(p.K, i)];
+                worst_val = fmax(worst_val, fabs(v - tldr_step_clearance_of(tx, ty, l, p.x_e, p.h, delta)));
                 const double outside = fmax(p.x_e - tx, ty - p.h); /* >= 0: outside the step block */
                 if (fabs(outside) > delta) {
                     checked++;
                     sign_ok &= (v >= 0) == (outside >= 0);
                 }
-                if (v >= 0) sign_ok &= outside >= -0.5 * delta - 1e-15; /* >= 0: outside, or within delta/2 of it */
+                /* >= 0: outside, or within the corner allowance (delta/2) e^(-l/L) of it */
+                if (v >= 0) sign_ok &= outside >= -0.5 * delta * exp(-l / TLDR_STEP_CLEAR_EXTENDED_M) - 1e-15;
+                if (v >= 0 && l >= 5 * TLDR_STEP_CLEAR_EXTENDED_M) extended_in += outside < -3.4e-6;
+                if (l >= 5 * TLDR_STEP_CLEAR_EXTENDED_M) extended++;
             }
         }
         tap_ok(t.fails == 0 && t.jmax < 1e-6, "mode %s: Jacobian vs FD, worst %.2e (200 points)", name, t.jmax);
@@ -82,9 +86,18 @@ int main(void)
         tap_ok(worst_val < 1e-14, "mode %s: values match the tip geometry (worst %.1e m)", name, worst_val);
         tap_ok(sign_ok && checked > 100, "mode %s: clearance >= 0 exactly when the tip is outside the step (%d tips "
                "farther than delta from the boundary), and never deeper than delta/2 inside", name, checked);
+        tap_ok(extended > 100 && extended_in == 0, "mode %s: a tip extended 25 mm or more with clearance >= 0 is at "
+               "most 3.4 um inside the corner (%d tips, %d deeper)", name, extended, extended_in);
         fd_tally_free(&t);
         tldr_model_destroy(&m);
         tldr_model_destroy(&inner);
+    }
+    { /* a tip 0.2 mm inside both faces of the corner: allowed on the shell, refused 50 mm out */
+        const double xe = 0.5, h = 0.06, tx = xe + 2e-4, ty = h - 2e-4;
+        const double v0 = tldr_step_clearance_of(tx, ty, 0.0, xe, h, delta);
+        const double v10 = tldr_step_clearance_of(tx, ty, 0.05, xe, h, delta);
+        tap_ok(v0 > 0 && v10 < 0, "corner 0.2 mm deep: clearance %.3g mm retracted (allowed), %.3g mm at l = 50 mm "
+               "(refused)", 1e3 * v0, 1e3 * v10);
     }
     return tap_done();
 }
