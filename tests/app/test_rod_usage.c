@@ -32,7 +32,8 @@ static void check(const char *root, const char *name)
     int same = 0, gaps = 0;
     double distant = 0.0, peak = 0.0, product = 0.0;
     const double Mg = s.task->rods.M * s.task->rods.g;
-    const double relax_Nm = s.task->ladder[s.task->nladder - 1] * Mg * s.task->rods.r; /* eps_final M g r */
+    const int nl = s.task->nladder; /* 0: no relaxation, and the check below fails */
+    const double relax_Nm = nl > 0 ? s.task->ladder[nl - 1] * Mg * s.task->rods.r : 0.0; /* eps_final M g r */
     for (int i = 0; i < K; i++) {
         const int ig = tldr_schedule_findf(s.schedule, "gap_%d", i), il = tldr_schedule_findf(s.schedule, "lambda_%d", i);
         double near_max = 0.0, far_max = 0.0, far_gap = 0.0, far_t = 0.0;
@@ -60,7 +61,7 @@ static void check(const char *root, const char *name)
     tap_ok(gaps > 0 && peak > 1.0, "%s: the schedule has tips in the air and pushing tips (peak %.2f N)", name, peak);
     tap_ok(same == K, "%s: peak and distant forces split at the %.0e m gap as recomputed (%d of %d rods)", name,
            TLDR_TOUCHDOWN_GAP_M, same, K);
-    tap_ok(s.task->nladder > 0 && product <= relax_Nm * (1 + 1e-3) && distant <= relax_Nm / TLDR_TOUCHDOWN_GAP_M,
+    tap_ok(nl > 0 && product <= relax_Nm * (1 + 1e-3) && distant <= relax_Nm / TLDR_TOUCHDOWN_GAP_M,
            "%s: above the gap tolerance the largest force is %.4f N and the largest lambda gap %.3g N m, within the "
            "final relaxation eps M g r = %.3g N m", name, distant, product, relax_Nm);
     tldr_stored_free(&s);
