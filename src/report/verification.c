@@ -5,6 +5,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The plan as the replay compares with it, tabulated once: PLAN_SUBSTEPS rows per collocation interval of every
+ * phase, linear between rows. The replay asks for the plan after every integrator step (about 42 000 times on
+ * problems/obstacle.yaml), and a schedule evaluation runs the phase's whole model stack, every output; evaluating it
+ * there was 45 % of the replay's CPU. The comparison (plan deviation, the planned support and its least value,
+ * simulation.csv's plan columns) reads a quadratic state interpolant and smooth outputs: at 1/32 of an interval the
+ * rows are within a h^2/8 of the full evaluation, a the state's second derivative (measured on the obstacle:
+ * 1.7e-6 rad, 1.8 um, 3e-4 N; tests/app/test_verification_plan.c); the replay takes 0.29 s of CPU instead of 0.51 s. */
+enum { PLAN_SUBSTEPS = 32, PLAN_THETA = 0, PLAN_THETA_DOT, PLAN_SUPPORT, PLAN_L0 };
+
+typedef struct plan_table {
+    int nphases, width;   /* width: values per row, PLAN_L0 + K */
+    int first[TLDR_TASK_MAX_PHASES + 1]; /* rows of phase p: first[p] .. first[p + 1] - 1 */
+    double t0_s[TLDR_TASK_MAX_PHASES];   /* phase start times */
+    double *t_s, *row;    /* one block */
+} plan_table;
+
 struct tldr_verification {
     const tldr_task *task;
     tldr_schedule *s;
@@ -15,6 +31,7 @@ struct tldr_verification {
     tldr_sim *sim;
     int theta, theta_dot, l[TLDR_SIM_MAX_RODS], N_s, R_n;
     double *values;
+    plan_table plan;
 };
 
 /* What the firmware plays at t: the player's integer outputs in SI. */
@@ -31,21 +48,89 @@ static tldr_status setpoints(void *ctx, double t_s, tldr_sim_setpoint *sp, tldr_
     return TLDR_OK;
 }
 
-/* What the optimiser planned at t. */
-static tldr_status plan(void *ctx, double t_s, tldr_sim_plan_point *pp, tldr_error *err)
+/* The full evaluation of what the optimiser planned at t_s in phase p, into one table row. */
+static tldr_status plan_row(tldr_verification *v, int p, double t_s, double *row, tldr_error *err)
 {
-    tldr_verification *v = ctx;
-    int ph = 0;
-    tldr_status st = tldr_schedule_eval(v->s, t_s, v->values, &ph, err);
+    tldr_status st = tldr_schedule_eval_phase(v->s, p, t_s, v->values, err);
     if (st != TLDR_OK) return st;
     const double *x = v->values;
-    pp->theta_rad = x[v->theta];
-    pp->theta_dot_radps = x[v->theta_dot];
-    for (int i = 0; i < v->robot.K; i++) pp->l_m[i] = x[v->l[i]];
-    pp->support_N = v->N_s >= 0 && isfinite(x[v->N_s]) ? x[v->N_s] : v->R_n >= 0 ? x[v->R_n] : NAN;
+    row[PLAN_THETA] = x[v->theta];
+    row[PLAN_THETA_DOT] = x[v->theta_dot];
+    row[PLAN_SUPPORT] = v->N_s >= 0 && isfinite(x[v->N_s]) ? x[v->N_s] : v->R_n >= 0 ? x[v->R_n] : NAN;
+    for (int i = 0; i < v->robot.K; i++) row[PLAN_L0 + i] = x[v->l[i]];
+    return TLDR_OK;
+}
+
+static tldr_status plan_table_build(tldr_verification *v, tldr_error *err)
+{
+    const tldr_solution *sol = tldr_schedule_solution(v->s);
+    plan_table *pt = &v->plan;
+    if (sol->nphases > TLDR_TASK_MAX_PHASES)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "verification: %d phases, at most %d", sol->nphases,
+                              TLDR_TASK_MAX_PHASES);
+    pt->nphases = sol->nphases;
+    pt->width = PLAN_L0 + v->robot.K;
+    pt->first[0] = 0;
+    for (int p = 0; p < sol->nphases; p++)
+        pt->first[p + 1] = pt->first[p] + PLAN_SUBSTEPS * sol->phases[p].intervals + 1;
+    const size_t nrows = (size_t)pt->first[sol->nphases];
+    pt->t_s = malloc(sizeof(double) * nrows * (size_t)(1 + pt->width));
+    if (!pt->t_s) return tldr_error_set(err, TLDR_ERR_NOMEM, "verification: out of memory for the plan table");
+    pt->row = pt->t_s + nrows;
+    for (int p = 0; p < sol->nphases; p++) {
+        const tldr_phase_solution *ps = &sol->phases[p];
+        pt->t0_s[p] = ps->t0_s;
+        int r = pt->first[p];
+        for (int k = 0; k < ps->intervals; k++)
+            for (int j = 0; j < PLAN_SUBSTEPS + (k == ps->intervals - 1); j++, r++) {
+                const double f = ps->mesh[k] + (ps->mesh[k + 1] - ps->mesh[k]) * j / PLAN_SUBSTEPS;
+                pt->t_s[r] = ps->t0_s + ps->duration_s * f;
+                tldr_status st = plan_row(v, p, pt->t_s[r], pt->row + (size_t)r * (size_t)pt->width, err);
+                if (st != TLDR_OK) return st;
+            }
+    }
+    return TLDR_OK;
+}
+
+/* The plan at t_s from the table: the phase that contains t_s (the later one at a boundary, as
+ * tldr_schedule_eval), t_s clamped into it, linear between its rows. */
+static int plan_lookup(const plan_table *pt, double t_s, double *out)
+{
+    int p = 0;
+    while (p + 1 < pt->nphases && t_s >= pt->t0_s[p + 1]) p++;
+    int lo = pt->first[p], hi = pt->first[p + 1] - 1;
+    const double t = fmin(fmax(t_s, pt->t_s[lo]), pt->t_s[hi]);
+    while (hi - lo > 1) { /* t_s[lo] <= t <= t_s[hi] */
+        const int mid = (lo + hi) / 2;
+        if (pt->t_s[mid] <= t) lo = mid;
+        else hi = mid;
+    }
+    const double dt = pt->t_s[hi] - pt->t_s[lo], w = dt > 0 ? (t - pt->t_s[lo]) / dt : 0.0;
+    const double *a = pt->row + (size_t)lo * (size_t)pt->width, *b = pt->row + (size_t)hi * (size_t)pt->width;
+    for (int c = 0; c < pt->width; c++) out[c] = w == 0.0 ? a[c] : w == 1.0 ? b[c] : a[c] + w * (b[c] - a[c]);
+    return p;
+}
+
+/* What the optimiser planned at t, from the table. */
+static tldr_status plan(void *ctx, double t_s, tldr_sim_plan_point *pp, tldr_error *err)
+{
+    (void)err;
+    const tldr_verification *v = ctx;
+    double row[PLAN_L0 + TLDR_SIM_MAX_RODS];
+    const int ph = plan_lookup(&v->plan, t_s, row);
+    pp->theta_rad = row[PLAN_THETA];
+    pp->theta_dot_radps = row[PLAN_THETA_DOT];
+    for (int i = 0; i < v->robot.K; i++) pp->l_m[i] = row[PLAN_L0 + i];
+    pp->support_N = row[PLAN_SUPPORT];
     pp->phase = ph;
     pp->support = (tldr_support_mode)v->task->phase[ph].support;
     return TLDR_OK;
+}
+
+tldr_status tldr_verification_plan_at(const tldr_verification *v, double t_s, tldr_sim_plan_point *pp,
+                                      tldr_error *err)
+{
+    return plan((void *)v, t_s, pp, err);
 }
 
 void tldr_verification_free(tldr_verification *v)
@@ -53,6 +138,7 @@ void tldr_verification_free(tldr_verification *v)
     if (!v) return;
     tldr_sim_free(v->sim);
     free(v->values);
+    free(v->plan.t_s);
     free(v);
 }
 
@@ -99,7 +185,8 @@ tldr_status tldr_verification_create(tldr_verification **out, const tldr_task *t
             const int ld = tldr_schedule_findf(s, "ldot_%d", i);
             k->ldot0_mps[i] = ld >= 0 ? v->values[ld] : 0.0;
         }
-        st = tldr_sim_create(&v->sim, &v->robot, &v->settings, k, err);
+        st = plan_table_build(v, err);
+        if (st == TLDR_OK) st = tldr_sim_create(&v->sim, &v->robot, &v->settings, k, err);
     }
     if (st != TLDR_OK) {
         tldr_verification_free(v);

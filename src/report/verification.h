@@ -20,6 +20,9 @@ tldr_status tldr_verification_run(tldr_verification *v, tldr_error *err);
 tldr_status tldr_verification_spread(tldr_verification *v, const tldr_sim_spread_settings *spread,
                                      tldr_sim_spread_result **out, tldr_error *err);
 const tldr_sim *tldr_verification_sim(const tldr_verification *v);
+/* The plan the replay compares with at t_s (rows tabulated at 32 per collocation interval, linear between them). */
+tldr_status tldr_verification_plan_at(const tldr_verification *v, double t_s, tldr_sim_plan_point *pp,
+                                      tldr_error *err);
 void tldr_verification_free(tldr_verification *v);
 
 #endif

@@ -27,3 +27,6 @@ test('touchdown_hold', executable('test_touchdown_hold', 'test_touchdown_hold.c'
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 60)
 test('rod_usage', executable('test_rod_usage', 'test_rod_usage.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 60)
+test('verification_plan', executable('test_verification_plan', 'test_verification_plan.c',
+  include_directories : test_inc, dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap',
+  suite : 'app', timeout : 60)
