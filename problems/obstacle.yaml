@@ -7,10 +7,15 @@ robot:
   inertia: 1.6             # kg m^2 = 2/5 m r^2 (paper's solid ball)
   rods:
     count: 10              # ceil(2 pi / zeta_max) = 10 rods give continuous pushing for a 0.1 m stroke
-    phase: 0.0             # rad, rod 0 points straight down at the start
+    phase: 0.2             # rad: the sphere starts between two feet (a retracted foot straight down carries load in
+                           # the compliant plant and pushes the sphere as it rolls off it)
     moving_mass: 0.1       # kg per rod (paper's m_lever)
     stroke: 0.1            # m (paper's l_max); a climb needs stroke > step height
-    max_speed: 0.1         # m/s (our choice: a small linear actuator)
+    max_speed: 0.2         # m/s (our choice). After the edge impact the supporting rod must extend at up to
+                           # 0.17 m/s to keep its foot down while the sphere rises: with 0.1 m/s the plan lifts the
+                           # foot off and lands it again under load, which the replay cannot follow, and with
+                           # limits.pivot_land_first the homotopy ends locally infeasible; 0.15 m/s fails the replay
+                           # (rod 9 at 0.172 m/s)
     max_accel: 1.0         # m/s^2 (our choice)
     max_force: 50.0        # N (our choice; `tldropt check` puts the static force to start the pivot from rest at 18.1 N)
 world:
@@ -33,4 +38,11 @@ transcription:
   intervals: 20            # per phase (roll to the edge, pivot)
   refine_passes: 0         # unrefined. Measured on this problem: 1 pass (40 -> 97 intervals) gives 5.065 s,
                            # 106 s CPU, 0.032 of scale between the points; 5 passes stop at 191 intervals
-                           # (5.842 s, 540 s CPU, pass 5 locally infeasible). No variant passes the plant yet.
+                           # (5.842 s, 540 s CPU, pass 5 locally infeasible); both before the limits below.
+limits:
+  friction_margin: 0.3     # friction use <= 0.7 at the shell and the edge (default 0.1: the rolling shell slips in the
+                           # replay once the plan falls behind)
+  touchdown_time: 0.3      # s, as in roll.yaml: tips slow down earlier before they land (0.1: a touch-down at
+                           # 0.055 m/s in the replay, limit 0.05)
+  pivot_land_first: true   # in the pivot a rod pushes only once its foot is down at the point before: no force
+                           # ramped in while the foot is in the air (which the firmware table cannot play)

@@ -169,6 +169,9 @@ typedef struct tldr_problem {
         double hover_weight;       /* limits.hover_weight >= 0: weight of the idle-tip term (an extended tip skimming
                                       the ground while pushing little) added to the objective; default
                                       TLDR_HOVER_WEIGHT_DEFAULT */
+        int pivot_land_first;      /* limits.pivot_land_first: in a climb's pivot a rod pushes at a collocation point
+                                      only if its tip was down at the point before (no force ramped in while the tip
+                                      is in the air); default 0 */
         tldr_src_loc margin_loc;   /* the last margin key given (0,0: none) */
     } limits;
 

@@ -256,7 +256,7 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
 {
     static const char *const keys[] = {"max_force", "min_shell_force", "min_edge_force", "friction_margin",
                                        "touchdown_speed", "touchdown_time", "force_margin", "speed_margin",
-                                       "rest_preload", "hover_weight"};
+                                       "rest_preload", "hover_weight", "pivot_land_first"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "limits", keys, COUNT(keys)));
@@ -277,7 +277,8 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
         case 6: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.force_margin)); break;
         case 7: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.speed_margin)); break;
         case 8: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload)); break;
-        default: TRY(pv_ranged(c, kn, v, path, &range_weight, &p->limits.hover_weight)); break;
+        case 9: TRY(pv_ranged(c, kn, v, path, &range_weight, &p->limits.hover_weight)); break;
+        default: TRY(pv_bool(c, kn, v, path, &p->limits.pivot_land_first)); break;
         }
         if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
@@ -580,7 +581,8 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (p->limits.margin_loc.line)
             return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
                            "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "
-                           "touchdown_time, force_margin, speed_margin, rest_preload, hover_weight) are for rod models; the ideal pusher has only "
+                           "touchdown_time, force_margin, speed_margin, rest_preload, hover_weight, pivot_land_first) are for rod models; the "
+                           "ideal pusher has only "
                            "limits.max_force");
     }
 

@@ -49,7 +49,7 @@ tldr_status tldr_ocp_copy(const tldr_ocp *src, tldr_ocp **out, tldr_error *err)
         st = tldr_ocp_link_map(o, src->jumps[k].to_phase, src->jumps[k].map, err);
     for (int k = 0; k < src->nnbrs && st == TLDR_OK; k++) {
         const ocp_neighbour *nb = &src->nbrs[k];
-        st = tldr_ocp_add_neighbour_product(o, nb->phase, nb->var, nb->out, nb->like, err);
+        st = tldr_ocp_add_neighbour_product(o, nb->phase, nb->var, nb->out, nb->like, nb->sides, err);
     }
     if (st != TLDR_OK) {
         tldr_ocp_free(o);

@@ -141,7 +141,8 @@ tldr_status tldr_ocp_link(tldr_ocp *o, int to_phase, int from_state, int to_stat
     return TLDR_OK;
 }
 
-tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *o, int p, int var, int out, int like, tldr_error *err)
+tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *o, int p, int var, int out, int like, tldr_neighbour_sides sides,
+                                           tldr_error *err)
 {
     if (o->built) return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: cannot add a neighbour product after build");
     if (p < 0 || p >= o->nphases)
@@ -151,6 +152,8 @@ tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *o, int p, int var, int out,
         return tldr_error_set(err, TLDR_ERR_INVALID,
                               "ocp: phase %d: neighbour product of variable %d and output %d (like %d) out of range "
                               "(%d variables, %d outputs)", p, var, out, like, ph->nx + ph->nu, ph->nc);
+    if (sides != TLDR_NEIGHBOUR_BOTH && sides != TLDR_NEIGHBOUR_BEFORE)
+        return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: neighbour product: sides %d unknown", p, (int)sides);
     if (o->nnbrs == o->cap_nbrs) {
         int cap = o->cap_nbrs ? 2 * o->cap_nbrs : 16;
         ocp_neighbour *nn = realloc(o->nbrs, sizeof *nn * (size_t)cap);
@@ -158,7 +161,7 @@ tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *o, int p, int var, int out,
         o->nbrs = nn;
         o->cap_nbrs = cap;
     }
-    o->nbrs[o->nnbrs++] = (ocp_neighbour){p, var, out, like};
+    o->nbrs[o->nnbrs++] = (ocp_neighbour){p, var, out, like, sides};
     return TLDR_OK;
 }
 
@@ -350,7 +353,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->final_idx = malloc(sizeof(int) * (size_t)(ph->nc + 1));
     L->mid_idx = malloc(sizeof(int) * (size_t)(ph->nx + 1));
     L->rate_idx = malloc(sizeof(int) * (size_t)(ph->nu + 1));
-    L->nbr_var = malloc(sizeof(int) * (3 * (size_t)o->nnbrs + 1)); /* nbr_out and nbr_like follow in the block */
+    L->nbr_var = malloc(sizeof(int) * (4 * (size_t)o->nnbrs + 1)); /* nbr_out, nbr_like, nbr_sides follow */
     L->y = malloc(sizeof(double) * np * ny);
     L->J = malloc(sizeof(double) * np * ny * nz);
     L->dynw = malloc(sizeof(double) * np * (size_t)ph->nx);
@@ -379,6 +382,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
     L->midset[0] = (defect_set){{1, 0, 0}, {0.5, 0, 0}}; /* the Bernstein control point x_a + (h/2) f_a */
     L->nbr_out = L->nbr_var + o->nnbrs;
     L->nbr_like = L->nbr_out + o->nnbrs;
+    L->nbr_sides = L->nbr_like + o->nnbrs;
     L->nnbr = 0;
     for (int k = 0; k < o->nnbrs; k++) {
         const ocp_neighbour *nb = &o->nbrs[k];
@@ -386,6 +390,7 @@ static tldr_status layout_phase(tldr_ocp *o, int p, int *var, int *row, tldr_err
         L->nbr_var[L->nnbr] = nb->var;
         L->nbr_out[L->nnbr] = nb->out;
         L->nbr_like[L->nnbr] = nb->like;
+        L->nbr_sides[L->nnbr] = (int)nb->sides;
         L->nnbr++;
     }
     tldr_status st = build_hessian_pattern(ph, L, err);
@@ -555,9 +560,10 @@ void tldr_ocp_refresh_bounds(tldr_ocp *o)
                 o->g_scale[r] = o->x_scale[L->var_z0 + i];
             }
         for (int r = L->row_nbr0; r < L->row_nbr0 + (L->npoints - 1) * L->nnbr * 2; r++) {
-            const int c = L->nbr_like[((r - L->row_nbr0) / 2) % L->nnbr];
-            o->g_lo[r] = ph->c_lo[c];
-            o->g_hi[r] = ph->c_hi[c];
+            const int j = ((r - L->row_nbr0) / 2) % L->nnbr, c = L->nbr_like[j];
+            const int unbounded = (r - L->row_nbr0) % 2 == 1 && L->nbr_sides[j] == TLDR_NEIGHBOUR_BEFORE;
+            o->g_lo[r] = unbounded ? -INFINITY : ph->c_lo[c];
+            o->g_hi[r] = unbounded ? INFINITY : ph->c_hi[c];
             double b[2] = {ph->c_lo[c], ph->c_hi[c]};
             o->g_scale[r] = auto_scale(ph->c_scale[c], b, 2);
         }

@@ -92,16 +92,26 @@ tldr_status tldr_ocp_link_all(tldr_ocp *ocp, int to_phase, tldr_error *err);
  * ocp); its exact derivatives enter the Jacobian and Hessian like a model's. */
 tldr_status tldr_ocp_link_map(tldr_ocp *ocp, int to_phase, const tldr_model *map, tldr_error *err);
 
+/* Which rows of a neighbour product are bounded. */
+typedef enum tldr_neighbour_sides {
+    TLDR_NEIGHBOUR_BOTH = 0,  /* z_{q+1}[var] c_q[out] and z_q[var] c_{q+1}[out] */
+    TLDR_NEIGHBOUR_BEFORE = 1 /* z_{q+1}[var] c_q[out] only: var is nonzero at a point only if out is zero at the
+                                 point before (a contact force rises only over an interval that starts in contact) */
+} tldr_neighbour_sides;
+
 /* A complementarity across neighbouring points of phase p (before build): for every two consecutive collocation
  * points q, q+1 of the phase, the rows
  *     z_{q+1}[var] c_q[out]   and   z_q[var] c_{q+1}[out]
  * (z = (x, u) of a point, c its outputs), each bounded and scaled like output `like` at every refresh (so a homotopy
- * on that output's bound moves them with it). Rows exist when `like` has a finite bound at build time.
+ * on that output's bound moves them with it). Rows exist when `like` has a finite bound at build time. With
+ * TLDR_NEIGHBOUR_BEFORE the second row of every pair stays in the NLP unbounded (every pair keeps its two rows, so
+ * the layout, the multipliers and the derivative code are those of BOTH).
  * Why: a path complementarity such as lambda gap <= eps holds at the points, but between two points the transcription
  * interpolates lambda and gap separately, so a force can rise over a whole interval towards a point where the gap
  * has just closed. With the neighbour rows as well, lambda is nonzero at a point only if the gap is zero at both of
  * its neighbours: contact forces change only over intervals that are in contact throughout. */
-tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *ocp, int p, int var, int out, int like, tldr_error *err);
+tldr_status tldr_ocp_add_neighbour_product(tldr_ocp *ocp, int p, int var, int out, int like,
+                                           tldr_neighbour_sides sides, tldr_error *err);
 
 /* A new, unbuilt ocp with the same description as src (built or not): settings, phases with every bound, scale,
  * weight, guess and mesh, links, jump maps and neighbour products (models and maps stay borrowed). Free with

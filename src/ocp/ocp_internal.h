@@ -35,7 +35,7 @@ typedef struct phase_layout {
     int row_mid0;              /* interval k, sub-point m, bounded state j at row_mid0 + (k * NSUB + m) * nmid + j */
     /* neighbour products (tldr_ocp_add_neighbour_product): pair (q, q+1), product j, side s (0: z_{q+1}[var] c_q[out],
      * 1: z_q[var] c_{q+1}[out]) at row_nbr0 + (q * nnbr + j) * 2 + s */
-    int nnbr, *nbr_var, *nbr_out, *nbr_like;
+    int nnbr, *nbr_var, *nbr_out, *nbr_like, *nbr_sides; /* nbr_sides: tldr_neighbour_sides */
     int row_nbr0;
     unsigned char *jmask, *hmask; /* model masks */
     int nhb, *hb_i, *hb_j;     /* Hessian block pattern within a point (lower triangle, i >= j) */
@@ -51,6 +51,7 @@ typedef struct ocp_link {
 
 typedef struct ocp_neighbour {
     int phase, var, out, like;
+    tldr_neighbour_sides sides;
 } ocp_neighbour;
 
 /* A jump map between phases: rows x_next(start)[i] - J_i(x_prev(end)), i < nx. */

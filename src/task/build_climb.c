@@ -177,6 +177,9 @@ tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *er
     if (st != TLDR_OK) return st;
     if ((st = tldr_rod_phase_constraints(p, &cp, TLDR_SUPPORT_EDGE, t, phase, ph, mdl, err)) != TLDR_OK) return st;
     tldr_rod_step_guard_bounds(&cp, ph, mdl);
+    if (p->limits.pivot_land_first &&
+        (st = tldr_rod_neighbour_contacts(&cp, t, phase, ph, mdl, TLDR_NEIGHBOUR_BEFORE, err)) != TLDR_OK)
+        return st;
     ph->x_lo[0] = theta_e;        /* phi <= phi0: otherwise the sphere is back on the lower ground */
     ph->x_hi[0] = theta_e + phi0; /* phi >= 0: at phi = 0 the sphere lands on the top */
     ph->x_scale[0] = fmax(theta_e + phi0, 1.0);

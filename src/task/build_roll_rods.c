@@ -55,7 +55,7 @@ tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error
     if ((st = tldr_task_add_phase(t, m, "roll", TLDR_SUPPORT_ROLL, p->transcription.intervals, &ph, err)) != TLDR_OK)
         return st;
     if ((st = tldr_rod_phase_constraints(p, &cp, TLDR_SUPPORT_ROLL, t, 0, ph, m, err)) != TLDR_OK) return st;
-    if (!p->task.leverage_only && (st = tldr_rod_neighbour_contacts(&cp, t, 0, ph, m, err)) != TLDR_OK) return st;
+    if (!p->task.leverage_only && (st = tldr_rod_neighbour_contacts(&cp, t, 0, ph, m, TLDR_NEIGHBOUR_BOTH, err)) != TLDR_OK) return st;
     t->target_roll_rad = target;
 
     /* from rest, rods retracted, to the target roll (at rest if asked) */

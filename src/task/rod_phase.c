@@ -226,12 +226,13 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
 }
 
 tldr_status tldr_rod_neighbour_contacts(const tldr_consistent_params *cp, tldr_task *t, int phase,
-                                        const tldr_phase *ph, const tldr_model *m, tldr_error *err)
+                                        const tldr_phase *ph, const tldr_model *m, tldr_neighbour_sides sides,
+                                        tldr_error *err)
 {
     for (int i = 0; i < cp->K; i++) {
         const int g = tldr_task_out(m, "gap_%d", i), lg = tldr_task_out(m, "lamgap_%d", i);
         tldr_status st = tldr_ocp_add_neighbour_product(t->spec, phase, ph->nx + tldr_consistent_iu_lambda(cp->K, i),
-                                                        g, lg, err);
+                                                        g, lg, sides, err);
         if (st != TLDR_OK) return st;
     }
     return TLDR_OK;

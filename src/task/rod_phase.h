@@ -29,11 +29,13 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
                                        tldr_task *t, int phase, tldr_phase *ph, const tldr_model *m, tldr_error *err);
 
 /* lambda_i at a point times gap_i at each neighbouring point, bounded like lamgap_i (ocp.h
- * tldr_ocp_add_neighbour_product): a rod's force changes only over intervals whose tip is on the ground at both
- * ends, so the interpolated force never rises before a touch-down or after a lift-off. Rolls use it; climbs do not
- * yet: with these rows the shipped climb's homotopy ends locally infeasible at eps = 1e-3 (docs/ocp.md 5e). */
+ * tldr_ocp_add_neighbour_product): with TLDR_NEIGHBOUR_BOTH a rod's force changes only over intervals whose tip is on
+ * the ground at both ends, so the interpolated force never rises before a touch-down or after a lift-off (rolls);
+ * with TLDR_NEIGHBOUR_BEFORE only the touch-down side (climbs' pivots with limits.pivot_land_first: with both sides
+ * the shipped climb's homotopy ends locally infeasible, docs/ocp.md 5e). */
 tldr_status tldr_rod_neighbour_contacts(const tldr_consistent_params *cp, tldr_task *t, int phase,
-                                        const tldr_phase *ph, const tldr_model *m, tldr_error *err);
+                                        const tldr_phase *ph, const tldr_model *m, tldr_neighbour_sides sides,
+                                        tldr_error *err);
 
 /* The sphere on flat ground: it carries at least limits.min_shell_force of the weight (no lift-off, with a
  * margin) and stays inside its friction cone (with limits.friction_margin). */

@@ -30,3 +30,6 @@ test('rod_usage', executable('test_rod_usage', 'test_rod_usage.c', include_direc
 test('verification_plan', executable('test_verification_plan', 'test_verification_plan.c',
   include_directories : test_inc, dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap',
   suite : 'app', timeout : 60)
+test('shipped_verdicts', executable('test_shipped_verdicts', 'test_shipped_verdicts.c',
+  include_directories : test_inc, dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap',
+  suite : 'app', timeout : 60)

@@ -262,7 +262,7 @@ tldr_status plan_csv_load(const char *path, plan_csv **plan, tldr_export_source 
     src->nknots = p->rows; /* every collocation point is a candidate knot */
     src->knot_t_s = p->t;
     src->l_max_m = 0.1; /* problems/obstacle.yaml: stroke, max_speed, max_force */
-    src->v_max_mps = 0.1;
+    src->v_max_mps = 0.2;
     src->f_max_N = 50.0;
     src->eval = plan_eval;
     src->ctx = p;

@@ -127,11 +127,11 @@ static void run(tldr_transcription tr)
     b->lag_quad[0] = 0.5;                    /* state p, quadratic */
     b->cf_lo[0] = -1; b->cf_hi[0] = 1;       /* final-point row */
     tldr_ocp_link_all(o, 1, &err);
-    tap_ok(tldr_ocp_add_neighbour_product(o, 0, 2, 0, 0, &err) == TLDR_OK &&  /* u times (a v) */
-               tldr_ocp_add_neighbour_product(o, 0, 1, 0, 0, &err) == TLDR_OK, /* v times (a v) */
+    tap_ok(tldr_ocp_add_neighbour_product(o, 0, 2, 0, 0, TLDR_NEIGHBOUR_BOTH, &err) == TLDR_OK &&  /* u times (a v) */
+               tldr_ocp_add_neighbour_product(o, 0, 1, 0, 0, TLDR_NEIGHBOUR_BOTH, &err) == TLDR_OK, /* v times (a v) */
            "%s: neighbour products added (%s)", name, err.msg);
-    tap_ok(tldr_ocp_add_neighbour_product(o, 0, 3, 0, 0, &err) == TLDR_ERR_INVALID &&
-               tldr_ocp_add_neighbour_product(o, 2, 0, 0, 0, &err) == TLDR_ERR_INVALID,
+    tap_ok(tldr_ocp_add_neighbour_product(o, 0, 3, 0, 0, TLDR_NEIGHBOUR_BOTH, &err) == TLDR_ERR_INVALID &&
+               tldr_ocp_add_neighbour_product(o, 2, 0, 0, 0, TLDR_NEIGHBOUR_BOTH, &err) == TLDR_ERR_INVALID,
            "%s: a neighbour product out of range is refused: %s", name, err.msg);
     err.msg[0] = 0;
     /* a third problem: two phases joined by a nonlinear jump map instead of continuity */
@@ -199,6 +199,39 @@ static void run(tldr_transcription tr)
         tap_ok(worst < 1e-12, "%s: multipliers of every row survive extract + guess on the same mesh (worst %.1e; %s)",
                name, worst, err.msg);
         free(lam); free(zl); free(zu); free(lam2); free(zl2); free(zu2);
+    }
+    { /* TLDR_NEIGHBOUR_BEFORE: the same rows, the second of every pair unbounded */
+        int m_side[2] = {-1, -1}, unbounded[2] = {-1, -1};
+        const tldr_neighbour_sides sides[2] = {TLDR_NEIGHBOUR_BOTH, TLDR_NEIGHBOUR_BEFORE};
+        for (int k = 0; k < 2; k++) {
+            tldr_ocp *os;
+            tldr_phase *ps;
+            tldr_ocp_create(&os, &s, &err);
+            tldr_ocp_add_phase(os, &di, 4, &ps, &err);
+            ps->duration_lo_s = 0; ps->duration_hi_s = 10; ps->mayer_duration = 1;
+            ps->c_lo[0] = -5; ps->c_hi[0] = 5;
+            tldr_nlp ns;
+            if (tldr_ocp_add_neighbour_product(os, 0, 2, 0, 0, sides[k], &err) == TLDR_OK &&
+                tldr_ocp_build(os, &err) == TLDR_OK && tldr_ocp_nlp(os, &ns, &err) == TLDR_OK) {
+                m_side[k] = ns.m;
+                unbounded[k] = 0;
+                for (int r = 0; r < ns.m; r++) unbounded[k] += ns.g_lo[r] == -INFINITY && ns.g_hi[r] == INFINITY;
+            }
+            tldr_ocp_free(os);
+        }
+        const int pairs = tr == TLDR_TRAPEZOID ? 4 : 8;
+        tap_ok(m_side[0] == m_side[1] && unbounded[0] == 0 && unbounded[1] == pairs,
+               "%s: a one-sided neighbour product keeps the rows (%d and %d constraints) and leaves one per pair "
+               "unbounded (%d of %d pairs; both sides: %d)", name, m_side[0], m_side[1], unbounded[1], pairs,
+               unbounded[0]);
+        tldr_ocp *bad;
+        tldr_phase *pb;
+        tldr_ocp_create(&bad, &s, &err);
+        tldr_ocp_add_phase(bad, &di, 2, &pb, &err);
+        tap_ok(tldr_ocp_add_neighbour_product(bad, 0, 2, 0, 0, (tldr_neighbour_sides)7, &err) == TLDR_ERR_INVALID,
+               "%s: unknown sides are refused: %s", name, err.msg);
+        err.msg[0] = 0;
+        tldr_ocp_free(bad);
     }
     const tldr_ocp *which[3] = {o, o2, o3};
     const char *what[3] = {"two linked double-integrator phases (one on a non-uniform mesh)",

@@ -145,6 +145,8 @@ int main(int argc, char **argv)
         return tap_done();
     }
     const char *names[] = {"roll", "leverage", "obstacle"};
+    /* the obstacle verifies as the firmware plays it (tests/app/test_shipped_verdicts.c); played from the schedule's
+     * interpolant, without the table's touch-down holds (docs/export-format.md), a rod lands too fast */
     const int must_verify[] = {1, 1, 0};
     for (int k = 0; k < 3; k++) replay(argv[1], names[k], must_verify[k], argc > 2 ? argv[2] : NULL);
     return tap_done();
