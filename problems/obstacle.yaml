@@ -36,9 +36,9 @@ horizon: 60.0              # s, upper bound on each phase's duration
 transcription:
   method: trapezoid
   intervals: 20            # per phase (roll to the edge, pivot)
-  refine_passes: 0         # unrefined. Measured on this problem: 1 pass (40 -> 97 intervals) gives 5.065 s,
-                           # 106 s CPU, 0.032 of scale between the points; 5 passes stop at 191 intervals
-                           # (5.842 s, 540 s CPU, pass 5 locally infeasible); both before the limits below.
+  refine_passes: 0         # unrefined. Measured on this problem: 1 pass (40 -> 108 intervals) gives 3.99077 s,
+                           # 1256 its, about 90 s CPU, still 0.049 of scale between the points (a tip's approach row),
+                           # and that plan fails its replay (rod 9 lands at 0.16 m/s)
 limits:
   friction_margin: 0.3     # friction use <= 0.7 at the shell and the edge (default 0.1: the rolling shell slips in the
                            # replay once the plan falls behind)
