@@ -9,9 +9,10 @@
  * phase, linear between rows. The replay asks for the plan after every integrator step (about 42 000 times on
  * problems/obstacle.yaml), and a schedule evaluation runs the phase's whole model stack, every output; evaluating it
  * there was 45 % of the replay's CPU. The comparison (plan deviation, the planned support and its least value,
- * simulation.csv's plan columns) reads a quadratic state interpolant and smooth outputs: at 1/32 of an interval the
- * rows are within a h^2/8 of the full evaluation, a the state's second derivative (measured on the obstacle:
- * 1.7e-6 rad, 1.8 um, 3e-4 N; tests/app/test_verification_plan.c); the replay takes 0.29 s of CPU instead of 0.51 s. */
+ * simulation.csv's plan columns) reads a quadratic state interpolant and smooth outputs: between two rows h apart the
+ * linear reading is off the full evaluation by at most a h^2 / 8, a the value's second time derivative (measured on
+ * the obstacle: 1.7e-6 rad, 1.8 um, 3e-4 N; tests/app/test_verification_plan.c). An obstacle replay took 0.51 s of
+ * CPU before the table and 0.29 s with it, the same steps and verdict (docs/simulation.md). */
 enum { PLAN_SUBSTEPS = 32, PLAN_THETA = 0, PLAN_THETA_DOT, PLAN_SUPPORT, PLAN_L0 };
 
 typedef struct plan_table {
