@@ -7,9 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/stored.h"
-#include "export/export.h"
-#include "report/export_plan.h"
+#include "stored_replay.h"
 #include "report/rod_usage.h"
 #include "tap.h"
 
@@ -26,48 +24,39 @@ int main(int argc, char **argv)
         tap_ok(0, "usage: test_touchdown_hold PROJECT_ROOT");
         return tap_done();
     }
-    char yaml[4096], dir[4096];
-    snprintf(yaml, sizeof yaml, "%s/problems/obstacle.yaml", argv[1]);
-    snprintf(dir, sizeof dir, "%s/results/obstacle", argv[1]);
     tldr_error err = {0};
-    tldr_stored s;
-    tldr_status st = tldr_stored_load(&s, yaml, dir, &err);
-    if (!tap_ok(st == TLDR_OK, "the committed obstacle schedule loads (%s)", err.msg)) return tap_done();
-    tldr_export_plan *plan = NULL;
-    st = tldr_export_plan_create(&plan, s.task, s.schedule, &err);
-    tldr_export_table *table = NULL;
-    tldr_export_settings es;
-    tldr_app_export_settings(&s.problem, &es);
-    if (st == TLDR_OK) st = tldr_export_build(&table, tldr_export_plan_source(plan), &es, &err);
+    stored_replay r;
+    tldr_status st = stored_replay_open(&r, argv[1], "obstacle", &err);
     tldr_player player = {0};
-    if (!tap_ok(st == TLDR_OK && tldr_player_init(&player, tldr_export_table_player(table)) == TLDR_PLAYER_OK,
-                "the export plan and its table build (%s)", err.msg)) {
-        tldr_export_plan_free(plan);
-        tldr_stored_free(&s);
+    if (!tap_ok(st == TLDR_OK && tldr_player_init(&player, tldr_export_table_player(r.table)) == TLDR_PLAYER_OK,
+                "the committed obstacle schedule loads, and its export plan and table build (%s)", err.msg)) {
+        stored_replay_free(&r);
         return tap_done();
     }
+    const tldr_export_plan *plan = r.plan;
+    const tldr_export_table *table = r.table;
     const tldr_export_source *src = tldr_export_plan_source(plan);
     const double f_lsb_N = tldr_export_table_player(table)->f_lsb_uN * 1e-6;
-    const int K = s.task->rods.K;
-    const double contact_N = 1e-3 * s.task->rods.M * s.task->rods.g;
+    const int K = r.s.task->rods.K;
+    const double contact_N = 1e-3 * r.s.task->rods.M * r.s.task->rods.g;
     int holds = 0, held = 0, stepped = 0, evented = 0, played = 0, airborne = 0;
     double worst_play_N = 0.0;
     for (int i = 0; i < K; i++) {
-        const int ig = tldr_schedule_findf(s.schedule, "gap_%d", i), iF = tldr_schedule_findf(s.schedule, "F_%d", i);
-        const int il = tldr_schedule_findf(s.schedule, "lambda_%d", i);
-        for (int ph = 0; ph < tldr_schedule_nphases(s.schedule) && ig >= 0; ph++) {
-            for (int q = 0; q + 1 < tldr_schedule_npoints(s.schedule, ph); q++) {
-                if (!(tldr_schedule_value(s.schedule, ph, q, ig) > TLDR_TOUCHDOWN_GAP_M &&
-                      tldr_schedule_value(s.schedule, ph, q + 1, ig) <= TLDR_TOUCHDOWN_GAP_M &&
-                      tldr_schedule_value(s.schedule, ph, q + 1, il) > contact_N))
+        const int ig = tldr_schedule_findf(r.s.schedule, "gap_%d", i), iF = tldr_schedule_findf(r.s.schedule, "F_%d", i);
+        const int il = tldr_schedule_findf(r.s.schedule, "lambda_%d", i);
+        for (int ph = 0; ph < tldr_schedule_nphases(r.s.schedule) && ig >= 0; ph++) {
+            for (int q = 0; q + 1 < tldr_schedule_npoints(r.s.schedule, ph); q++) {
+                if (!(tldr_schedule_value(r.s.schedule, ph, q, ig) > TLDR_TOUCHDOWN_GAP_M &&
+                      tldr_schedule_value(r.s.schedule, ph, q + 1, ig) <= TLDR_TOUCHDOWN_GAP_M &&
+                      tldr_schedule_value(r.s.schedule, ph, q + 1, il) > contact_N))
                     continue;
                 holds++;
-                const double t0 = tldr_schedule_time(s.schedule, ph, q), t1 = tldr_schedule_time(s.schedule, ph, q + 1);
-                const double F0 = tldr_schedule_value(s.schedule, ph, q, iF);
+                const double t0 = tldr_schedule_time(r.s.schedule, ph, q), t1 = tldr_schedule_time(r.s.schedule, ph, q + 1);
+                const double F0 = tldr_schedule_value(r.s.schedule, ph, q, iF);
                 /* at a phase's last point the right-hand side is the next phase's first */
-                const int next = q + 2 == tldr_schedule_npoints(s.schedule, ph) && ph + 1 < tldr_schedule_nphases(s.schedule);
-                const double F1 = next ? tldr_schedule_value(s.schedule, ph + 1, 0, iF)
-                                       : tldr_schedule_value(s.schedule, ph, q + 1, iF);
+                const int next = q + 2 == tldr_schedule_npoints(r.s.schedule, ph) && ph + 1 < tldr_schedule_nphases(r.s.schedule);
+                const double F1 = next ? tldr_schedule_value(r.s.schedule, ph + 1, 0, iF)
+                                       : tldr_schedule_value(r.s.schedule, ph, q + 1, iF);
                 int ok_hold = 1, ok_air = 1;
                 for (int k = 1; k < 10; k++) {
                     tldr_export_sample x;
@@ -101,8 +90,6 @@ int main(int argc, char **argv)
     tap_ok(evented == holds, "each landing point is an event of the table (%d of %d)", evented, holds);
     tap_ok(played == holds, "the player gives the airborne force half way (%d of %d, worst %.4f N, lsb %.4f N)", played,
            holds, worst_play_N, f_lsb_N);
-    tldr_export_table_free(table);
-    tldr_export_plan_free(plan);
-    tldr_stored_free(&s);
+    stored_replay_free(&r);
     return tap_done();
 }

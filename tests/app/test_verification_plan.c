@@ -8,10 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app/stored.h"
-#include "export/export.h"
-#include "report/export_plan.h"
-#include "report/verification.h"
+#include "stored_replay.h"
 #include "tap.h"
 
 typedef struct worst {
@@ -46,34 +43,22 @@ int main(int argc, char **argv)
         tap_ok(0, "usage: test_verification_plan PROJECT_ROOT");
         return tap_done();
     }
-    char yaml[4096], dir[4096];
-    snprintf(yaml, sizeof yaml, "%s/problems/obstacle.yaml", argv[1]);
-    snprintf(dir, sizeof dir, "%s/results/obstacle", argv[1]);
     tldr_error err = {0};
-    tldr_stored s;
-    tldr_status st = tldr_stored_load(&s, yaml, dir, &err);
-    if (!tap_ok(st == TLDR_OK, "the committed obstacle schedule loads (%s)", err.msg)) return tap_done();
-    tldr_export_plan *plan = NULL;
-    tldr_export_table *table = NULL;
-    tldr_export_settings es;
-    tldr_app_export_settings(&s.problem, &es);
-    tldr_sim_settings ss;
-    st = tldr_app_sim_settings(&s.problem, &ss, NULL, &err);
-    if (st == TLDR_OK) st = tldr_export_plan_create(&plan, s.task, s.schedule, &err);
-    if (st == TLDR_OK) st = tldr_export_build(&table, tldr_export_plan_source(plan), &es, &err);
-    tldr_verification *v = NULL;
-    if (st == TLDR_OK) st = tldr_verification_create(&v, s.task, s.schedule, table, &ss, &err);
+    stored_replay r;
     double values[1024];
-    if (!tap_ok(st == TLDR_OK && tldr_schedule_ncolumns(s.schedule) <= 1024, "the verification sets up (%s)", err.msg))
-        goto done;
+    if (!tap_ok(stored_replay_open(&r, argv[1], "obstacle", &err) == TLDR_OK &&
+                    tldr_schedule_ncolumns(r.s.schedule) <= 1024,
+                "the committed obstacle schedule loads and its verification sets up (%s)", err.msg))
+        return tap_done();
+    const tldr_verification *v = r.v;
 
     worst at_points = {0}, between = {0};
     int ok = 1;
-    const tldr_solution *sol = tldr_schedule_solution(s.schedule);
+    const tldr_solution *sol = tldr_schedule_solution(r.s.schedule);
     for (int p = 0; p < sol->nphases && ok; p++) {
         const tldr_phase_solution *ps = &sol->phases[p];
         for (int k = 0; k <= ps->intervals && ok; k++)
-            ok = compare(v, s.schedule, s.task, ps->t0_s + ps->duration_s * ps->mesh[k], values, &at_points, &err);
+            ok = compare(v, r.s.schedule, r.s.task, ps->t0_s + ps->duration_s * ps->mesh[k], values, &at_points, &err);
     }
     uint64_t x = 0x9e3779b97f4a7c15u; /* xorshift64: the same times on every run */
     for (int j = 0; j < 4000 && ok; j++) {
@@ -81,7 +66,7 @@ int main(int argc, char **argv)
         x ^= x >> 7;
         x ^= x << 17;
         const double t_s = sol->final_time_s * (double)(x >> 11) / 9007199254740992.0;
-        ok = compare(v, s.schedule, s.task, t_s, values, &between, &err);
+        ok = compare(v, r.s.schedule, r.s.task, t_s, values, &between, &err);
     }
     tap_ok(ok, "the table and the schedule evaluate at %d + %d times (%s)", at_points.n, between.n, err.msg);
     tap_ok(at_points.theta_rad <= 1e-12 && at_points.l_m <= 1e-12 && at_points.support_N <= 1e-9 &&
@@ -95,10 +80,6 @@ int main(int argc, char **argv)
     tap_ok(between.support_N <= 0.05 && between.phase_mismatch == 0,
            "the planned support force within %.2g N (bound 0.05 N, 0.1 %% of the weight), the phase and support mode "
            "the schedule's at every time (%d mismatches)", between.support_N, between.phase_mismatch);
-done:
-    tldr_verification_free(v);
-    tldr_export_table_free(table);
-    tldr_export_plan_free(plan);
-    tldr_stored_free(&s);
+    stored_replay_free(&r);
     return tap_done();
 }
