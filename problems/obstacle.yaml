@@ -46,3 +46,7 @@ limits:
                            # 0.055 m/s in the replay, limit 0.05)
   pivot_land_first: true   # in the pivot a rod pushes only once its foot is down at the point before: no force
                            # ramped in while the foot is in the air (which the firmware table cannot play)
+solver:
+  tol: 1.0e-8              # Ipopt's tol on the last rung (default 1e-9). Here the pivot's primal infeasibility stops at
+                           # 1e-8, the size of Ipopt's bound relaxation, and with 1e-9 the last rung ends "acceptable"
+                           # after 14 more its (56 instead of 42) at the same optimum to 9 digits

@@ -227,6 +227,8 @@ typedef struct tldr_problem {
 
     struct {
         double tol;                 /* solver.tol, Ipopt's tol, default 1e-9, > 0 */
+        double homotopy_tol;        /* solver.homotopy_tol: Ipopt's tol on the homotopy's relaxed rungs before the last,
+                                     * default 1e-5 (never tighter than tol) */
         int max_iter;               /* solver.max_iter, default 3000, >= 0 */
         int print_level;            /* solver.print_level, Ipopt's 0..12, default 0 */
         double max_cpu_time_s;      /* solver.max_cpu_time, default 600, > 0 */

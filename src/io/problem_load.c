@@ -85,6 +85,7 @@ void tldr_problem_defaults(tldr_problem *p)
     p->transcription.refine_tol = 1e-4;
     p->transcription.refine_passes = 0;
     p->solver.tol = 1e-9;
+    p->solver.homotopy_tol = 1e-5;
     p->solver.max_iter = 3000;
     p->solver.print_level = 0;
     p->solver.max_cpu_time_s = 600.0;
@@ -316,7 +317,7 @@ static tldr_status load_transcription(const pv_ctx *c, const yt_node *key, const
 static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_node *map, tldr_problem *p)
 {
     static const char *const keys[] = {"tol", "max_iter", "print_level", "max_cpu_time", "hessian",
-                                       "derivative_test", "linear_solver", "ipopt"};
+                                       "derivative_test", "linear_solver", "ipopt", "homotopy_tol"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "solver", keys, COUNT(keys)));
@@ -336,6 +337,7 @@ static tldr_status load_solver(const pv_ctx *c, const yt_node *key, const yt_nod
             break;
         case 5: TRY(pv_bool(c, kn, v, path, &p->solver.derivative_test)); break;
         case 7: TRY(pv_ipopt_options(c, kn, v, path, p)); break;
+        case 8: TRY(pv_ranged(c, kn, v, path, &range_tol, &p->solver.homotopy_tol)); break;
         default: {
             int only_mumps;
             TRY(pv_enum(c, kn, v, path, &tldr_linear_solver_names, NULL, &only_mumps));

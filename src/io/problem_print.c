@@ -239,6 +239,7 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
 
     fputs("solver:\n", out);
     number_entry(out, 2, 0, "tol", p->solver.tol, "Ipopt tol");
+    number_entry(out, 2, 0, "homotopy_tol", p->solver.homotopy_tol, "Ipopt tol of the homotopy's rungs before the last");
     int_entry(out, 2, "max_iter", p->solver.max_iter, NULL);
     int_entry(out, 2, "print_level", p->solver.print_level, "Ipopt, 0..12");
     number_entry(out, 2, 0, "max_cpu_time", p->solver.max_cpu_time_s, "s");

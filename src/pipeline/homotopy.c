@@ -24,8 +24,8 @@ static void account(tldr_solve_record *rec, const tldr_stage_output *o)
 static int stopped(tldr_status st) { return st == TLDR_ERR_INTERRUPTED || st == TLDR_ERR_TERMINATED; }
 
 tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_stage_start *start,
-                                   const tldr_solver_settings *ss, tldr_stage_output *out, tldr_solve_record *rec,
-                                   tldr_error *err)
+                                   const tldr_solver_settings *ss, double rung_tol, tldr_stage_output *out,
+                                   tldr_solve_record *rec, tldr_error *err)
 {
     memset(out, 0, sizeof *out);
     if (t->nladder == 0) { /* nothing relaxed: one solve */
@@ -56,6 +56,11 @@ tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_sta
             if (eps_try == target) snprintf(label, sizeof label, "homotopy step %d of %d", step + 1, nsteps);
             else snprintf(label, sizeof label, "homotopy step %d of %d (via %.3g)", step + 1, nsteps, eps_try);
             if (!ss->stage) ws.stage = label;
+            /* a relaxation the homotopy only passes through needs no tighter solve than its successor's warm start
+             * can use; only the last rung is solved to solver.tol */
+            const int last = k == t->nladder - 1 && eps_try == target;
+            ws.tol = last ? ss->tol : fmax(ss->tol, rung_tol);
+            if (eps_try == target) rec->step_tol[step] = ws.tol;
             tldr_stage_output next;
             tldr_error e1 = {0};
             st = tldr_stage_solve(t, NULL, eps_try, &from, &ws, &next, &e1);

@@ -38,6 +38,33 @@ void tldr_pipeline_result_free(tldr_pipeline_result *res)
     memset(res, 0, sizeof *res);
 }
 
+/* The homotopy with its rungs before the last at solver.homotopy_tol; if that does not converge, once more from the
+ * same start with every rung at solver.tol. The looser rungs take another path, which on some problems fails where
+ * the tight one gets through (docs/ocp.md 5c), so a problem the tight ladder solves is never lost to the speed-up. */
+static tldr_status homotopy_tight_on_failure(const tldr_task *t, const tldr_stage_start *from,
+                                             const tldr_solver_settings *ss, tldr_pipeline_result *res, tldr_error *err)
+{
+    const double loose = fmax(ss->tol, t->solve.homotopy_tol);
+    if (t->nladder < 2 || loose == ss->tol)
+        return tldr_pipeline_homotopy(t, 0, from, ss, ss->tol, &res->final, &res->record, err);
+    tldr_solve_record tried = res->record;
+    tldr_error lerr = {0};
+    tldr_status st = tldr_pipeline_homotopy(t, 0, from, ss, loose, &res->final, &tried, &lerr);
+    if (st != TLDR_ERR_NOT_CONVERGED) {
+        res->record = tried;
+        if (st != TLDR_OK && err) *err = lerr;
+        return st;
+    }
+    tldr_stage_output_free(&res->final);
+    res->record.iterations = tried.iterations; /* the failed attempt's effort counts */
+    res->record.solve_seconds = tried.solve_seconds;
+    res->record.timing = tried.timing;
+    tldr_findings_warn(&res->findings, "with the homotopy's rungs before the last at solver.homotopy_tol = %g the "
+                                       "solve did not converge (%.200s); re-run with every rung at solver.tol = %g",
+                       loose, lerr.msg, ss->tol);
+    return tldr_pipeline_homotopy(t, 0, from, ss, ss->tol, &res->final, &res->record, err);
+}
+
 /* The homotopy, from the warm task's solution when there is one (then only its last rung: the warm solution is
  * already complementary, and the loose rungs would relax it back to the basin the cold homotopy finds), else cold. */
 static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_settings *s, const tldr_solver_settings *ss,
@@ -55,7 +82,8 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
             const tldr_stage_start from = {&guess, NULL, NULL, NULL, NULL, NULL, 0, 0};
             tldr_error werr = {0};
             tldr_solve_record tried = *rec;
-            st = tldr_pipeline_homotopy(t, t->nladder > 0 ? t->nladder - 1 : 0, &from, ss, &res->final, &tried, &werr);
+            st = tldr_pipeline_homotopy(t, t->nladder > 0 ? t->nladder - 1 : 0, &from, ss, ss->tol, &res->final, &tried,
+                                        &werr);
             tldr_solution_free(&guess);
             if (st == TLDR_OK) {
                 *rec = tried;
@@ -75,23 +103,16 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
         tldr_status st = t->initial_guess(t, &guess, err);
         if (st != TLDR_OK) return st;
         const tldr_stage_start from = {&guess, NULL, NULL, NULL, NULL, NULL, 0, 0};
-        tldr_solve_record tried = *rec;
         tldr_error gerr = {0};
-        st = tldr_pipeline_homotopy(t, 0, &from, ss, &res->final, &tried, &gerr);
+        st = homotopy_tight_on_failure(t, &from, ss, res, &gerr); /* the failed attempts' effort stays counted */
         tldr_solution_free(&guess);
-        if (st == TLDR_OK) {
-            *rec = tried;
-            return TLDR_OK;
-        }
+        if (st == TLDR_OK) return TLDR_OK;
         if (st != TLDR_ERR_NOT_CONVERGED) return tldr_error_set(err, st, "%s", gerr.msg);
         tldr_stage_output_free(&res->final);
-        rec->iterations = tried.iterations; /* the failed attempt's effort counts */
-        rec->solve_seconds = tried.solve_seconds;
-        rec->timing = tried.timing;
         tldr_findings_warn(&res->findings, "from the task's constructed start the solve did not converge (%.200s); "
                                           "retried from the straight-line start", gerr.msg);
     }
-    return tldr_pipeline_homotopy(t, 0, &cold, ss, &res->final, rec, err);
+    return homotopy_tight_on_failure(t, &cold, ss, res, err);
 }
 
 /* Appends to a failed solve's message the constraints its last iterate violates most (which, phase, time). */

@@ -43,6 +43,8 @@ typedef struct tldr_solve_record {
     double eps[TLDR_TASK_MAX_LADDER];
     int step_iterations[TLDR_TASK_MAX_LADDER]; /* every attempt of the rung, intermediate ones included */
     int step_cuts[TLDR_TASK_MAX_LADDER];       /* intermediate relaxations the rung needed (homotopy.c) */
+    double step_tol[TLDR_TASK_MAX_LADDER];     /* Ipopt tol the rung was solved to (solver.homotopy_tol before the
+                                                * last rung, solver.tol at it) */
     tldr_refine_record refine;
     tldr_warm_record warm;
 } tldr_solve_record;

@@ -8,10 +8,11 @@
 #include "pipeline/stage.h"
 
 /* The homotopy from ladder rung `first` (0: all of it) on the task's first meshes, started from `start`; a task
- * without relaxed outputs is one stage. *out holds the last converged stage (or the failed one). */
+ * without relaxed outputs is one stage. The rungs before the last are solved to Ipopt tol max(ss->tol, rung_tol),
+ * the last to ss->tol. *out holds the last converged stage (or the failed one). */
 tldr_status tldr_pipeline_homotopy(const tldr_task *t, int first, const tldr_stage_start *start,
-                                   const tldr_solver_settings *ss, tldr_stage_output *out, tldr_solve_record *rec,
-                                   tldr_error *err);
+                                   const tldr_solver_settings *ss, double rung_tol, tldr_stage_output *out,
+                                   tldr_solve_record *rec, tldr_error *err);
 
 /* Checks *cur between the points and, while it violates a constraint there by more than the task's refine_tol and
  * passes remain, refines (docs/ocp.md §5d). *cur becomes the last converged mesh; a pass that fails leaves it and

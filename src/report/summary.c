@@ -230,8 +230,8 @@ tldr_status tldr_write_summary_json(const tldr_report *r, FILE *f, tldr_error *e
         key(f, "homotopy");
         fputc('[', f);
         for (int k = 0; k < rec->nsteps; k++)
-            fprintf(f, "%s{\"eps\": %.3g, \"iterations\": %d, \"intermediate\": %d}", k ? ", " : "", rec->eps[k],
-                    rec->step_iterations[k], rec->step_cuts[k]);
+            fprintf(f, "%s{\"eps\": %.3g, \"tol\": %.3g, \"iterations\": %d, \"intermediate\": %d}", k ? ", " : "",
+                    rec->eps[k], rec->step_tol[k], rec->step_iterations[k], rec->step_cuts[k]);
         fputc(']', f);
     }
     if (t->has_rods) write_rods(f, r, err);

@@ -37,6 +37,7 @@ static const struct builder_row *find_builder(const tldr_problem *p)
 static void solve_settings_of(const tldr_problem *p, tldr_task_solve_settings *s)
 {
     s->tol = p->solver.tol;
+    s->homotopy_tol = p->solver.homotopy_tol;
     s->max_iter = p->solver.max_iter;
     s->print_level = p->solver.print_level;
     s->max_cpu_time_s = p->solver.max_cpu_time_s;

@@ -87,6 +87,7 @@ typedef struct tldr_task_info {
 /* How the solve runs (from the problem's solver and transcription keys). */
 typedef struct tldr_task_solve_settings {
     double tol;            /* solver.tol (Ipopt's tol on the scaled NLP) */
+    double homotopy_tol;   /* solver.homotopy_tol: the tol of every relaxed solve before the homotopy's last rung */
     int max_iter;          /* solver.max_iter, per solve */
     int print_level;       /* solver.print_level (Ipopt's 0..12) */
     double max_cpu_time_s; /* solver.max_cpu_time, per solve */

@@ -31,6 +31,7 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (a->jerk_regularization != b->jerk_regularization) return "jerk_regularization";
     if (a->transcription.refine_passes != b->transcription.refine_passes) return "transcription.refine_passes";
     if (!same_double(a->solver.tol, b->solver.tol)) return "solver.tol";
+    if (!same_double(a->solver.homotopy_tol, b->solver.homotopy_tol)) return "solver.homotopy_tol";
     if (a->solver.max_iter != b->solver.max_iter) return "solver.max_iter";
     if (a->solver.print_level != b->solver.print_level) return "solver.print_level";
     if (!same_double(a->solver.max_cpu_time_s, b->solver.max_cpu_time_s)) return "solver.max_cpu_time";
@@ -151,8 +152,9 @@ static void check_minimal(const char *data)
     tap_ok(p.horizon_s == 100.0 && p.horizon_given == 0, "horizon defaults to 100 s (not given)");
     tap_ok(p.transcription.method == TLDR_TRANS_TRAPEZOID, "method defaults to trapezoid");
     tap_ok(p.transcription.intervals == 100, "intervals default to 100");
-    tap_ok(p.solver.tol == 1e-9 && p.solver.max_iter == 3000 && p.solver.print_level == 0,
-           "solver tol 1e-9, max_iter 3000, print_level 0");
+    tap_ok(p.solver.tol == 1e-9 && p.solver.homotopy_tol == 1e-5 && p.solver.max_iter == 3000 &&
+               p.solver.print_level == 0,
+           "solver tol 1e-9, homotopy_tol 1e-5, max_iter 3000, print_level 0");
     tap_ok(p.solver.max_cpu_time_s == 600.0 && p.solver.hessian == TLDR_HESS_EXACT && p.solver.derivative_test == 0,
            "solver max_cpu_time 600 s, hessian exact, no derivative test");
     check_round_trip("minimal", &p);
@@ -173,9 +175,9 @@ static void check_full(const char *data)
            "min_effort with horizon 6 s");
     tap_ok(p.transcription.method == TLDR_TRANS_HERMITE_SIMPSON && p.transcription.intervals == 250,
            "hermite-simpson, 250 intervals");
-    tap_ok(p.solver.tol == 1e-7 && p.solver.max_iter == 500 && p.solver.print_level == 5 &&
-               p.solver.max_cpu_time_s == 30.5,
-           "solver tol 1e-7, max_iter 500, print_level 5, max_cpu_time 30.5 s");
+    tap_ok(p.solver.tol == 1e-7 && p.solver.homotopy_tol == 2.5e-6 && p.solver.max_iter == 500 &&
+               p.solver.print_level == 5 && p.solver.max_cpu_time_s == 30.5,
+           "solver tol 1e-7, homotopy_tol 2.5e-6, max_iter 500, print_level 5, max_cpu_time 30.5 s");
     tap_ok(p.solver.hessian == TLDR_HESS_LIMITED_MEMORY && p.solver.derivative_test == 1,
            "hessian limited-memory, derivative_test yes");
     check_round_trip("full", &p);

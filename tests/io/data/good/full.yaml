@@ -18,6 +18,7 @@ transcription:
   intervals: 250
 solver:
   tol: 1e-7
+  homotopy_tol: 2.5e-6
   max_iter: 500
   print_level: 5
   max_cpu_time: 30.5
