@@ -204,6 +204,7 @@ int main(void)
                    "hessian_approximation");
     expect_refused("    option_file_name: my.opt\n", "<string>:6:23:", "ipopt.opt", "option_file_name");
     expect_refused("    nlp_scaling_method: gradient-based\n", "<string>:6:25:", "scaling", "nlp_scaling_method");
+    expect_refused("    warm_start_target_mu: 1e-4\n", "<string>:6:27:", "segmentation fault", "warm_start_target_mu");
     tap_ok(tldr_solver_option_warning("warm_start_init_point") != NULL && tldr_solver_option_warning("mu_init") &&
                tldr_solver_option_warning("mu_strategy") == NULL,
            "warm_start_init_point and mu_init come with a warning (the re-solves set them), mu_strategy without");
