@@ -36,8 +36,9 @@ static const reserved_option reserved[] = {
     {"nlp_scaling_method", "the transcription supplies the NLP scaling (user-scaling, docs/ocp.md section 5); tol "
                            "is relative to it"},
     {"warm_start_same_structure", "every solve creates a new Ipopt problem, so there is no structure to reuse"},
-    {"warm_start_target_mu", "Ipopt 3.11 crashes with a segmentation fault on its first warm re-solve when it is "
-                             "positive (its warm-start code assumes dense vectors; measured on problems/obstacle.yaml)"},
+    {"warm_start_target_mu", "Ipopt 3.11 crashes with a segmentation fault on its first warm re-solve with a "
+                             "positive value (its warm-start code assumes dense vectors; measured on "
+                             "problems/obstacle.yaml), and the tool keeps Ipopt's default 0"},
 };
 
 /* Accepted, but the homotopy and mesh refinement choose them per solve (warm re-solves). */

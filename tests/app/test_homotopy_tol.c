@@ -5,14 +5,14 @@
  * objective of results/paper-push/reference.json. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "reference_file.h"
 #include "solve_util.h"
 #include "tap.h"
 
-static const double reference_objective_s = 1.94461141609; /* results/paper-push/reference.json */
-
-static void check(const tldr_problem *p, const char *what)
+static void check(const tldr_problem *p, double reference_objective_s, const char *what)
 {
     solved sv;
     if (!tap_ok(solve_problem(p, &sv) == TLDR_OK, "%s: solved (%s)", what, sv.err.msg)) {
@@ -41,15 +41,21 @@ static void check(const tldr_problem *p, const char *what)
 
 int main(int argc, char **argv)
 {
+    const char *root = argc > 1 ? argv[1] : ".";
     char path[4096];
-    snprintf(path, sizeof path, "%s/problems/paper-push.yaml", argc > 1 ? argv[1] : ".");
+    snprintf(path, sizeof path, "%s/results/paper-push/reference.json", root);
+    char *json = slurp(path);
+    const double reference = json_number(json, "objective");
+    free(json);
+    if (!tap_ok(isfinite(reference), "%s gives the reference objective (%.9f s)", path, reference)) return tap_done();
+    snprintf(path, sizeof path, "%s/problems/paper-push.yaml", root);
     tldr_problem p;
     tldr_error err = {0};
     if (!tap_ok(tldr_problem_load(path, &p, &err) == TLDR_OK, "load %s (%s)", path, err.msg)) return tap_done();
     tap_ok(p.solver.homotopy_tol == 1e-5 && p.solver.tol == 1e-9, "paper-push.yaml keeps the defaults (tol 1e-9, "
            "homotopy_tol 1e-5)");
-    check(&p, "homotopy_tol 1e-5");
+    check(&p, reference, "homotopy_tol 1e-5");
     p.solver.homotopy_tol = p.solver.tol;
-    check(&p, "homotopy_tol = tol");
+    check(&p, reference, "homotopy_tol = tol");
     return tap_done();
 }

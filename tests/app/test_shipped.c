@@ -8,32 +8,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "reference_file.h"
 #include "solve_util.h"
 #include "tap.h"
 
 static const char *const shipped[] = {"roll-ideal", "roll-effort", "leverage", "paper-push", "roll", "obstacle"};
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) { free(s); s = NULL; }
-    if (s) s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
-static double json_number(const char *text, const char *key)
-{
-    char pat[64];
-    snprintf(pat, sizeof pat, "\"%s\": ", key);
-    const char *p = text ? strstr(text, pat) : NULL;
-    return p ? strtod(p + strlen(pat), NULL) : NAN;
-}
 
 /* Compares the solution's states with the reference CSV (rows = collocation points in phase order). */
 static double schedule_deviation(const tldr_solution *s, const char *csv, int *rows_out)
