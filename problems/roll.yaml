@@ -21,7 +21,8 @@ limits:
   touchdown_time: 0.3      # s: a tip slows to 0.02 m/s + gap / 0.3 s as it nears the ground (default 0.1). The plant's
                            # ground gives under the shell, so tips meet it a few mm early. Measured on this roll: at
                            # 0.1 s the plan (4.338 s) fails its replay (rod 0 lags 5.4 mm) and 1 of 20 samples of a
-                           # +-20 % friction, +-5 % mass spread verifies; at 0.3 s (4.606 s) it verifies, and 13 do
+                           # +-20 % friction, +-5 % mass spread verifies; at 0.3 s (4.606 s) it verifies, and 13 did
+                           # (19 now that its end wedge is capped, limits.rest_preload_max)
 task:
   type: roll
   target_roll: 1.0         # rad (0.4 m of travel)

@@ -47,6 +47,7 @@ typedef enum tldr_warm_start_kind {
 #define TLDR_MAX_SCHEDULE 32     /* entries in contact.schedule */
 #define TLDR_SCHEDULE_NONE (-1)  /* a schedule entry in which no rod touches the ground (coast) */
 #define TLDR_HOVER_WEIGHT_DEFAULT 0.05 /* limits.hover_weight */
+#define TLDR_REST_PRELOAD_MAX_DEFAULT 0.1 /* limits.rest_preload_max, share of M g */
 
 /* export.formats bits (the same values as TLDR_EXPORT_FORMAT_* of src/export/export.h) */
 #define TLDR_PROBLEM_EXPORT_HEADER 1u
@@ -166,6 +167,9 @@ typedef struct tldr_problem {
                                       max_speed; default 0.1 */
         double rest_preload;       /* limits.rest_preload: a roll that ends at rest ends wedged, a rod tip pressing on
                                       the ground in front and one behind, each side with this share of M g; 0.05 */
+        double rest_preload_max;   /* limits.rest_preload_max >= rest_preload: and at most this share, so the wedge
+                                      does not lean on the plan's tip friction (docs/problem-format.md); default
+                                      max(TLDR_REST_PRELOAD_MAX_DEFAULT, 2 rest_preload) */
         double hover_weight;       /* limits.hover_weight >= 0: weight of the idle-tip term (an extended tip skimming
                                       the ground while pushing little) added to the objective; default
                                       TLDR_HOVER_WEIGHT_DEFAULT */

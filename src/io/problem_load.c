@@ -76,6 +76,7 @@ void tldr_problem_defaults(tldr_problem *p)
     p->limits.force_margin = 0.1;
     p->limits.speed_margin = 0.1;
     p->limits.rest_preload = 0.05;
+    p->limits.rest_preload_max = TLDR_REST_PRELOAD_MAX_DEFAULT;
     p->limits.hover_weight = TLDR_HOVER_WEIGHT_DEFAULT;
     tldr_problem_export_defaults(p);
     p->objective = TLDR_OBJ_MIN_TIME;
@@ -257,8 +258,9 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
 {
     static const char *const keys[] = {"max_force", "min_shell_force", "min_edge_force", "friction_margin",
                                        "touchdown_speed", "touchdown_time", "force_margin", "speed_margin",
-                                       "rest_preload", "hover_weight", "pivot_land_first"};
+                                       "rest_preload", "hover_weight", "pivot_land_first", "rest_preload_max"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
+    const yt_node *preload_max = NULL;
     char path[PV_PATH_LEN];
     TRY(pv_section(c, key, map, "limits", keys, COUNT(keys)));
     for (size_t i = 0; i < map->n / 2; i++) {
@@ -279,10 +281,20 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
         case 7: TRY(pv_ranged(c, kn, v, path, &range_friction_margin, &p->limits.speed_margin)); break;
         case 8: TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload)); break;
         case 9: TRY(pv_ranged(c, kn, v, path, &range_weight, &p->limits.hover_weight)); break;
-        default: TRY(pv_bool(c, kn, v, path, &p->limits.pivot_land_first)); break;
+        case 10: TRY(pv_bool(c, kn, v, path, &p->limits.pivot_land_first)); break;
+        default:
+            TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload_max));
+            preload_max = v;
+            break;
         }
         if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
+    if (!preload_max) /* the default cap, and room above a larger floor */
+        p->limits.rest_preload_max = fmax(TLDR_REST_PRELOAD_MAX_DEFAULT, 2.0 * p->limits.rest_preload);
+    else if (p->limits.rest_preload_max < p->limits.rest_preload)
+        return pv_fail(c, preload_max->line, preload_max->col, "limits.rest_preload_max (%g) must not be below "
+                       "limits.rest_preload (%g): the wedge side with the longer lever presses between them",
+                       p->limits.rest_preload_max, p->limits.rest_preload);
     return TLDR_OK;
 }
 
@@ -583,7 +595,8 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
         if (p->limits.margin_loc.line)
             return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
                            "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "
-                           "touchdown_time, force_margin, speed_margin, rest_preload, hover_weight, pivot_land_first) are for rod models; the "
+                           "touchdown_time, force_margin, speed_margin, rest_preload, rest_preload_max, hover_weight, pivot_land_first) are "
+                           "for rod models; the "
                            "ideal pusher has only "
                            "limits.max_force");
     }

@@ -190,6 +190,7 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         number_entry(out, 2, 0, "force_margin", p->limits.force_margin, "plan forces <= (1 - margin) max_force");
         number_entry(out, 2, 0, "speed_margin", p->limits.speed_margin, "plan rod speeds <= (1 - margin) max_speed");
         number_entry(out, 2, 0, "rest_preload", p->limits.rest_preload, "share of M g each side holds at a rest");
+        number_entry(out, 2, 0, "rest_preload_max", p->limits.rest_preload_max, "at most, the side with the longer lever");
         number_entry(out, 2, 0, "hover_weight", p->limits.hover_weight, "weight of the idle-tip term");
         entry(out, 2, 0, "pivot_land_first", p->limits.pivot_land_first ? "true" : "false",
               "climbs: a rod pushes in the pivot only once its tip is down");

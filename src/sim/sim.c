@@ -139,13 +139,7 @@ const tldr_sim_setpoint *sim_setpoints(tldr_sim *sim, double t)
     const double tp = sim->task.t_final_s, te = t < tp ? t : tp;
     if (!sim->holding && !(sim->sp_valid && sim->sp_t == te) && fetch_setpoints(sim, te) != 0) return NULL;
     if (sim->cb_failed) return NULL;
-    if (t <= tp) return sim->sp_raw;
-    for (int i = 0; i < sim->plant.K; i++) {
-        sim->sp_use[i] = sim->sp_raw[i];
-        sim->sp_use[i].v_mps = 0.0;
-        sim->sp_use[i].F_N = 0.0;
-    }
-    return sim->sp_use;
+    return sim->sp_raw;
 }
 
 tldr_status sim_plan_at(tldr_sim *sim, double t, tldr_error *err)

@@ -53,7 +53,7 @@ struct tldr_sim {
     void *sp_ctx;
     tldr_sim_plan_fn plan_fn;
     void *plan_ctx;
-    tldr_sim_setpoint sp_raw[TLDR_SIM_MAX_RODS], sp_use[TLDR_SIM_MAX_RODS];
+    tldr_sim_setpoint sp_raw[TLDR_SIM_MAX_RODS];
     double sp_t;
     int sp_valid;
     int holding; /* sample-and-hold: sp_raw was sampled at the last hold instant */

@@ -258,13 +258,16 @@ tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp,
     const double zmax = acos(cp->r / (cp->r + cp->l_max));
     double *a = calloc(2 * (size_t)nz, sizeof(double));
     if (!a) return tldr_error_set(err, TLDR_ERR_NOMEM, "rest stance: out of memory");
+    double lever[2] = {0.0, 0.0}; /* the longest tan|zeta| on each side */
     for (int i = 0; i < K; i++) {
         const double zeta = remainder(theta + cp->phase + TLDR_TWO_PI * i / K, TLDR_TWO_PI);
         const int side = zeta > -zmax && zeta < 0 ? 0 : zeta > 0 && zeta < zmax ? 1 : -1;
         if (side < 0) continue;
         a[(size_t)side * nz + in->nx + tldr_consistent_iu_lambda(K, i)] = 1.0;
         *sides |= 1 << side;
+        lever[side] = fmax(lever[side], tan(fabs(zeta)));
     }
+    if (lever[0] > lever[1]) *sides |= TLDR_STANCE_FRONT_LONGER;
     const tldr_linear_output defs[2] = {{"stance_front", "N", a}, {"stance_back", "N", a + nz}};
     return keep_linear_outputs(t, top, defs, 2, a, err);
 }
@@ -278,6 +281,7 @@ void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_pa
         const int o = tldr_model_find(m, TLDR_VAR_OUTPUT, names[k]);
         if (o < 0 || !(sides & (1 << k))) continue; /* no rod reaches the ground on that side */
         ph->cf_lo[o] = p->limits.rest_preload * Mg;
+        if (k == !(sides & TLDR_STANCE_FRONT_LONGER)) ph->cf_hi[o] = p->limits.rest_preload_max * Mg; /* rod_phase.h */
         ph->c_scale[o] = Mg;
     }
 }

@@ -45,13 +45,21 @@ void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params
 /* A roll's end at rest, held: at the final point a rod tip in front of the contact point and one behind it press
  * on the ground, each side with at least limits.rest_preload M g (the sum of lambda_i over the rods that can reach
  * the ground there at the target angle, outputs "stance_front" and "stance_back"), so the robot is wedged and stays
- * where it stopped. Wraps *top (kept by the task) with those outputs; call before the phase is added, then
- * tldr_rod_rest_stance_bounds on it. *sides: bit 0 front, bit 1 back, set where a rod reaches (a side without one is
- * left free). */
+ * where it stopped; the side whose tips have the longer lever about the contact point (the larger tan|zeta_i|) with
+ * at most limits.rest_preload_max M g. The other side presses what the moment balance then needs, more.
+ * Why a cap: the plan's wedge holds with its tip friction at mu_t lambda_i (the law of a pushing tip), a robot at
+ * rest has no friction to rely on, and with the same actuator forces its tips then leave a moment
+ * mu_t r sum lambda_i tan^2 zeta_i that rolls it on until the position loops take it up: the rest the plant finds
+ * moves away from the planned one in proportion to the press (docs/ocp.md 5f). The balance makes the long-lever side
+ * the lighter one; capping it caps the moment.
+ * Wraps *top (kept by the task) with those outputs; call before the phase is added, then tldr_rod_rest_stance_bounds
+ * on it. *sides: bit 0 front, bit 1 back, set where a rod reaches (a side without one is left free); bit 2 set when
+ * the front has the longer lever. */
 tldr_status tldr_rod_rest_stance(tldr_task *t, const tldr_consistent_params *cp, double theta, const tldr_model **top,
                                  int *sides, tldr_error *err);
 void tldr_rod_rest_stance_bounds(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
                                  const tldr_model *m, int sides);
+enum { TLDR_STANCE_FRONT_LONGER = 4 }; /* the bit of *sides */
 
 /* A roll's end at rest is a static equilibrium of the rods held where they stopped: at the final point the roll
  * acceleration and every rod's acceleration are zero (outputs "rest_theta_ddot" [rad/s^2] and "rest_ldd_i"

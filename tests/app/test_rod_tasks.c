@@ -108,7 +108,7 @@ static void final_equilibrium(const solved *rep, const char *what)
 
 static const char *method = "trapezoid";
 static double reg = 1e-4;
-static int passes = 6; /* 4 leave the touch-down rows at 4.3e-4 of scale between the points */
+static int passes = 8; /* the refinement stops once below 1e-4; the 0.5 rad roll took 7 (6 left 1.3e-4 of scale) */
 
 static int solve(const char *leverage, tldr_problem *p, solved *rep)
 {
@@ -206,6 +206,21 @@ int main(int argc, char **argv)
         tap_ok(room <= 1e-6 * 25.0 * 9.81, "no push from a retracted rod: lambda_i - F_max l_i / 0.3 mm <= %.2g N at "
                "t = %.3f s", room, room_t);
         final_equilibrium(&rep, "rod roll");
+        /* wedged at the end: the tips in front of the contact point and those behind it each press with at least
+         * limits.rest_preload of the weight (default 0.05), the side with the longer lever with at most
+         * rest_preload_max (0.1) */
+        const double zmax = acos(0.4 / 0.5), Mg = 25.0 * 9.81, *uf = ps->u + (size_t)(ps->npoints - 1) * ps->nu;
+        double side[2] = {0.0, 0.0}, lever[2] = {0.0, 0.0};
+        for (int i = 0; i < 10; i++) {
+            const double zeta = remainder(xf[0] + 2.0 * acos(-1.0) * i / 10.0, 2.0 * acos(-1.0));
+            if (fabs(zeta) >= zmax || zeta == 0.0) continue;
+            side[zeta > 0] += uf[tldr_consistent_iu_lambda(10, i)];
+            lever[zeta > 0] = fmax(lever[zeta > 0], tan(fabs(zeta)));
+        }
+        const int light = lever[1] >= lever[0];
+        tap_ok(side[0] >= 0.05 * Mg - 1e-6 && side[1] >= 0.05 * Mg - 1e-6 && side[light] <= 0.1 * Mg + 1e-6,
+               "ends wedged: front %.2f N (lever tan %.3f), back %.2f N (%.3f); each at least %.2f N, the longer "
+               "lever's at most %.2f N", side[0], lever[0], side[1], lever[1], 0.05 * Mg, 0.1 * Mg);
     }
     solved_free(&rep);
 

@@ -277,6 +277,23 @@ static void check_defaults_and_names(void)
     tap_ok(st == TLDR_OK && strcmp(p.name, "problem") == 0 && strcmp(p.source_path, "<string>") == 0,
            "string input: name \"problem\", source_path \"<string>\"");
     tap_close(p.robot.inertia_kgm2, 0.4 * 5 * 2 * 2, 1e-15, "string input: inertia default 2/5 m r^2 = 8");
+
+    /* the wedge's cap: 0.1 of the weight by default, twice a larger floor when only the floor is given */
+    const char *rods = "robot: {radius: 0.4, mass: 25, rods: {stroke: 0.1, max_force: 50}}\n"
+                       "task: {type: roll, target_roll: 1}\n";
+    char text[512];
+    st = tldr_problem_parse_string(rods, "text", &p, &err);
+    tap_ok(st == TLDR_OK && p.limits.rest_preload == 0.05 && p.limits.rest_preload_max == 0.1,
+           "rest_preload 0.05, rest_preload_max 0.1 by default (%g, %g)", p.limits.rest_preload,
+           p.limits.rest_preload_max);
+    snprintf(text, sizeof text, "%slimits: {rest_preload: 0.2}\n", rods);
+    st = tldr_problem_parse_string(text, "text", &p, &err);
+    tap_ok(st == TLDR_OK && p.limits.rest_preload_max == 0.4, "rest_preload 0.2 alone: rest_preload_max 0.4 (%g)",
+           p.limits.rest_preload_max);
+    snprintf(text, sizeof text, "%slimits: {rest_preload: 0.2, rest_preload_max: 0.2}\n", rods);
+    st = tldr_problem_parse_string(text, "text", &p, &err);
+    tap_ok(st == TLDR_OK && p.limits.rest_preload_max == 0.2, "rest_preload_max equal to the floor is accepted (%s)",
+           err.msg);
 }
 
 int main(int argc, char **argv)

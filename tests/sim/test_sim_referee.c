@@ -126,6 +126,16 @@ static tldr_status hold_setpoints(void *ctx, double t, tldr_sim_setpoint *sp, tl
     return TLDR_OK;
 }
 
+/* Rod 5 points up, in the air: its setpoint is 20 mm with a constant force feed-forward (hold_ff_N). */
+static double hold_ff_N;
+static tldr_status up_rod_setpoints(void *ctx, double t, tldr_sim_setpoint *sp, tldr_error *err)
+{
+    (void)ctx; (void)t; (void)err;
+    for (int i = 0; i < 10; i++) sp[i] = (tldr_sim_setpoint){0.0, 0.0, 0.0};
+    sp[5] = (tldr_sim_setpoint){0.02, 0.0, hold_ff_N};
+    return TLDR_OK;
+}
+
 static const tldr_sim_verification *run_task(const tldr_consistent_params *p, const tldr_sim_task *task,
                                              tldr_sim_setpoint_fn fn, tldr_sim_plan_fn plan, tldr_sim **sim,
                                              const char *what)
@@ -197,6 +207,28 @@ static void more_criteria(void)
     if (v) tap_ok(!v->verified && !v->climbed && strstr(v->verdict, "climb not completed"),
                   "before the step: climb not completed (%s)", v->verdict);
     tldr_sim_free(sim);
+
+    /* after the plan the last setpoints stay in the servos, force feed-forward included, as the firmware player
+     * holds its last sample: a free rod whose loop carries 20 N of feed-forward ends F_ff / kp further out than
+     * one without, 0.2 s after the plan's end */
+    memset(&task, 0, sizeof task);
+    task.kind = TLDR_SIM_ROLL;
+    task.t_final_s = 0.3;
+    task.end_at_rest = 1;
+    task.l0_m[5] = 0.02;
+    double l_end[2] = {NAN, NAN};
+    for (int k = 0; k < 2; k++) {
+        hold_ff_N = k ? 20.0 : 0.0;
+        v = run_task(&S.p, &task, up_rod_setpoints, NULL, &sim, k ? "free rod, 20 N feed-forward" : "free rod");
+        double y[64];
+        tldr_error e = {TLDR_OK, ""};
+        if (v && tldr_sim_state_size(sim) <= 64 && tldr_sim_final_state(sim, y, &e) == TLDR_OK) l_end[k] = y[3 + 5];
+        tldr_sim_free(sim);
+    }
+    const double kp = S.p.m_r * pow(2.0 * acos(-1.0) * 30.0, 2); /* the default 30 Hz loop on the moving mass */
+    tap_ok(fabs(l_end[1] - l_end[0] - 20.0 / kp) < 0.1 * 20.0 / kp,
+           "the force feed-forward is held after the plan: the free rod ends %.2f mm further out (F_ff / kp = %.2f mm)",
+           1e3 * (l_end[1] - l_end[0]), 1e3 * 20.0 / kp);
 
     /* sample-and-hold setpoints at 100 Hz: the sound push still verifies, with a restart per sample */
     tldr_sim_settings set;

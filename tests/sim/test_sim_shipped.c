@@ -98,6 +98,9 @@ static void replay(const char *root, const char *name, int must_verify, const ch
                    "%s: replay of %.3f s completes (%ld steps, %ld rhs, %ld Jacobians, %ld root events, %ld restarts)",
                    name, task.t_final_s, v->steps, v->rhs_evals, v->jac_evals, v->root_events, v->restarts);
             if (must_verify) tap_ok(v->verified, "%s: the shipped schedule verifies (%s)", name, v->verdict);
+            if (must_verify && !climb && task.end_at_rest) /* the robot is wedged where it stopped, not rocking */
+                tap_ok(fabs(v->theta_dot_end_radps) <= 1e-2, "%s: at rest after the settling time: %.4f rad/s "
+                       "(at most 0.01)", name, v->theta_dot_end_radps);
             else tap_diag("%s: %s", name, v->verdict);
             double track = 0.0, Fm = 0.0;
             int rt = 0;
