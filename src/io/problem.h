@@ -169,7 +169,7 @@ typedef struct tldr_problem {
                                       the ground in front and one behind, each side with this share of M g; 0.05 */
         double rest_preload_max;   /* limits.rest_preload_max >= rest_preload: and at most this share, so the wedge
                                       does not lean on the plan's tip friction (docs/problem-format.md); default
-                                      max(TLDR_REST_PRELOAD_MAX_DEFAULT, 2 rest_preload) */
+                                      min(0.9, max(TLDR_REST_PRELOAD_MAX_DEFAULT, 2 rest_preload)) */
         double hover_weight;       /* limits.hover_weight >= 0: weight of the idle-tip term (an extended tip skimming
                                       the ground while pushing little) added to the objective; default
                                       TLDR_HOVER_WEIGHT_DEFAULT */

@@ -289,8 +289,9 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
         }
         if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
-    if (!preload_max) /* the default cap, and room above a larger floor */
-        p->limits.rest_preload_max = fmax(TLDR_REST_PRELOAD_MAX_DEFAULT, 2.0 * p->limits.rest_preload);
+    if (!preload_max) /* the default cap, and room above a larger floor, within the key's own range */
+        p->limits.rest_preload_max =
+            fmin(range_load_fraction.hi, fmax(TLDR_REST_PRELOAD_MAX_DEFAULT, 2.0 * p->limits.rest_preload));
     else if (p->limits.rest_preload_max < p->limits.rest_preload)
         return pv_fail(c, preload_max->line, preload_max->col, "limits.rest_preload_max (%g) must not be below "
                        "limits.rest_preload (%g): the wedge side with the longer lever presses between them",

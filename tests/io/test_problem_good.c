@@ -290,6 +290,13 @@ static void check_defaults_and_names(void)
     st = tldr_problem_parse_string(text, "text", &p, &err);
     tap_ok(st == TLDR_OK && p.limits.rest_preload_max == 0.4, "rest_preload 0.2 alone: rest_preload_max 0.4 (%g)",
            p.limits.rest_preload_max);
+    snprintf(text, sizeof text, "%slimits: {rest_preload: 0.6}\n", rods); /* 2 x 0.6 is beyond the key's range */
+    st = tldr_problem_parse_string(text, "text", &p, &err);
+    tap_ok(st == TLDR_OK && p.limits.rest_preload_max == 0.9, "rest_preload 0.6 alone: rest_preload_max 0.9, the "
+           "top of its range (%g)", p.limits.rest_preload_max);
+    snprintf(text, sizeof text, "%slimits: {rest_preload: 0.6, rest_preload_max: 0.9}\n", rods);
+    tap_ok(tldr_problem_parse_string(text, "text", &p, &err) == TLDR_OK, "and that value loads when written out (%s)",
+           err.msg);
     snprintf(text, sizeof text, "%slimits: {rest_preload: 0.2, rest_preload_max: 0.2}\n", rods);
     st = tldr_problem_parse_string(text, "text", &p, &err);
     tap_ok(st == TLDR_OK && p.limits.rest_preload_max == 0.2, "rest_preload_max equal to the floor is accepted (%s)",
