@@ -1,5 +1,5 @@
-/* Test helper: the committed reference files of results/<name>/ read as text, and one number out of
- * reference.json (its writer puts every key as "key": value on its own line). */
+/* Test helper: a file read whole as text (the committed references of results/<name>/, the files a command
+ * wrote), and one number out of reference.json (its writer puts every key as "key": value on its own line). */
 #ifndef TLDR_TESTS_REFERENCE_FILE_H
 #define TLDR_TESTS_REFERENCE_FILE_H
 

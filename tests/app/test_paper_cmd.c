@@ -9,25 +9,8 @@
 
 #include "app/app.h"
 #include "plot/svg.h"
+#include "reference_file.h" /* slurp */
 #include "tap.h"
-
-/* Reads a whole file into a NUL-terminated buffer (caller frees), or NULL. */
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
-        free(s);
-        s = NULL;
-    }
-    if (s) s[n] = '\0';
-    fclose(f);
-    return s;
-}
 
 static size_t count(const char *hay, const char *needle)
 {
