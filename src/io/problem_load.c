@@ -457,8 +457,10 @@ static tldr_status check_scheduled_keys(const pv_ctx *c, const tldr_problem *p)
     if (p->model != TLDR_MODEL_CONSISTENT)
         return pv_fail(c, at.line, at.col, "%s needs the rods of model consistent (got model %s)", what,
                        tldr_model_kind_name(p->model));
-    if (p->task.type != TLDR_TASK_ROLL)
-        return pv_fail(c, at.line, at.col, "%s is for task roll (a climb's contacts are sequenced implicitly)", what);
+    if (p->task.type == TLDR_TASK_CLIMB && p->contact.schedule_given)
+        return pv_fail(c, p->contact.schedule_loc.line, p->contact.schedule_loc.col,
+                       "a climb's contact schedule is derived from its statics (the rod that holds the sphere with the "
+                       "least force at each pivot angle): give contact.schedule: auto, or leave it out");
     if (p->task.leverage_only)
         return pv_fail(c, at.line, at.col, "%s needs pushing rods; task.leverage_only lets no rod push", what);
     for (int i = 0; p->contact.schedule_given && i < p->contact.schedule_len; i++)

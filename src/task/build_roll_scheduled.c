@@ -26,35 +26,6 @@ static double ground_extension(const tldr_consistent_params *cp, int rod, double
     return fmin(fmax(cp->r / cos(z) - cp->r, 0.0), cp->l_max);
 }
 
-/* The first roll angle > from at which rod `rod` is straight down (zeta = 0) [rad]. */
-static double pass_after(const tldr_consistent_params *cp, int rod, double from)
-{
-    double th = fmod(-(cp->phase + TLDR_TWO_PI * rod / cp->K) - from, TLDR_TWO_PI);
-    if (th <= 0) th += TLDR_TWO_PI;
-    return from + th;
-}
-
-/* Guess of the phases' roll-angle boundaries b[0..n] (b[0] = 0, b[n] = target): a coast before a pusher ends where
- * that pusher's window opens; between two pushers the switch is at the middle of the overlap of their windows; a
- * pusher whose window opens beyond the target (the brake) takes over half-way through the remaining roll. */
-static void guess_boundaries(const tldr_consistent_params *cp, const int *entry, int n, double target, double *b)
-{
-    const double zmax = acos(cp->r / (cp->r + cp->l_max));
-    /* end of the previous pusher's window [rad] */
-    double prev_end = entry[0] == TLDR_SCHEDULE_NONE ? NAN : pass_after(cp, entry[0], -zmax) + zmax;
-    b[0] = 0.0;
-    b[n] = target;
-    for (int j = 1; j < n; j++) {
-        b[j] = b[j - 1];
-        const int q = entry[j];
-        if (q == TLDR_SCHEDULE_NONE) continue;
-        const double th = pass_after(cp, q, b[j - 1] - zmax); /* q's window that can still push */
-        if (th >= target) b[j] = 0.5 * (b[j - 1] + target);
-        else b[j] = fmin(fmax(isfinite(prev_end) ? 0.5 * (th + prev_end) : th, b[j - 1]), target);
-        prev_end = th + zmax;
-    }
-}
-
 /* Guess of phase j's duration [s]: half the time shared equally, half by roll angle, out of 10 s (min_time, as the
  * contact-implicit roll) or the horizon (fixed-time objectives; the guesses then sum to it). */
 static double duration_guess(const tldr_task *t, const tldr_problem *p, const double *b, int j, int n)
@@ -70,7 +41,6 @@ static tldr_status schedule_phase(const tldr_problem *p, const tldr_consistent_p
     const int pusher = entry[j], next = j + 1 < n ? entry[j + 1] : TLDR_SCHEDULE_NONE;
     const double target = b[n];
     const int K = cp->K;
-    const double Mg = cp->M * cp->g;
     tldr_phase *ph;
     char label[40];
     if (pusher == TLDR_SCHEDULE_NONE) snprintf(label, sizeof label, "coast");
@@ -79,26 +49,9 @@ static tldr_status schedule_phase(const tldr_problem *p, const tldr_consistent_p
     if (st != TLDR_OK) return st;
     if ((st = tldr_rod_phase_constraints(p, cp, TLDR_SUPPORT_ROLL, t, j, ph, m, err)) != TLDR_OK) return st;
     t->nrelaxed = 0; /* no complementarity in a scheduled phase: nothing to relax */
+    tldr_rod_schedule_bounds(cp, ph, m, pusher, 1); /* gap = 0 gives vt = -r theta_dot tan^2 zeta */
     for (int i = 0; i < K; i++) {
-        const int lg = tldr_task_out(m, "lamgap_%d", i), lv = tldr_task_out(m, "lam_vt_%d", i);
-        const int tc = tldr_task_out(m, "tip_cone_m_%d", i), g = tldr_task_out(m, "gap_%d", i);
-        const int vt = tldr_task_out(m, "vt_%d", i);
-        const int il = tldr_consistent_iu_lambda(K, i), it = tldr_consistent_iu_T(K, i);
         const int xl = tldr_consistent_ix_l(K, i);
-        ph->c_lo[lg] = ph->c_lo[lv] = -INFINITY;
-        ph->c_hi[lg] = ph->c_hi[lv] = INFINITY;
-        if (i == pusher) {
-            ph->c_lo[g] = ph->c_hi[g] = 0.0;
-            ph->c_hi[vt] = 0.0;
-            ph->c_scale[vt] = cp->v_max;
-            ph->u_guess[il] = 0.1 * Mg; /* a light push; the solver finds the real one */
-            ph->u_guess[it] = cp->mu_t * ph->u_guess[il];
-        } else {
-            ph->u_lo[il] = ph->u_hi[il] = 0.0;
-            ph->u_lo[it] = ph->u_hi[it] = 0.0;
-            ph->c_lo[tc] = -INFINITY;
-            ph->c_hi[tc] = INFINITY;
-        }
         /* guess: the pusher on the ground, the next one reaching it at the switch, the others retracted */
         ph->x_guess0[xl] = i == pusher ? ground_extension(cp, i, b[j]) : 0.0;
         ph->x_guessf[xl] = i == pusher || i == next ? ground_extension(cp, i, b[j + 1]) : 0.0;
@@ -174,7 +127,7 @@ tldr_status tldr_build_roll_scheduled(tldr_task *t, const tldr_problem *p, tldr_
     const double target = p->task.target_roll_given ? p->task.target_roll_rad : p->task.distance_m / cp.r;
     t->target_roll_rad = target;
     double b[TLDR_MAX_SCHEDULE + 1];
-    guess_boundaries(&cp, entry, n, target, b);
+    tldr_roll_schedule_boundaries(&cp, entry, n, target, b);
     for (int j = 0; j < n; j++) {
         st = schedule_phase(p, &cp, t, m, j, entry, n, b, err);
         if (st != TLDR_OK) return tldr_error_prefix(err, "scheduled phase %d (rod %d): ", j, entry[j]);

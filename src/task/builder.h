@@ -46,5 +46,6 @@ tldr_status tldr_build_roll_paper(tldr_task *t, const tldr_problem *p, tldr_erro
 tldr_status tldr_build_roll_rods(tldr_task *t, const tldr_problem *p, tldr_error *err);
 tldr_status tldr_build_roll_scheduled(tldr_task *t, const tldr_problem *p, tldr_error *err);
 tldr_status tldr_build_climb(tldr_task *t, const tldr_problem *p, tldr_error *err);
+tldr_status tldr_build_climb_scheduled(tldr_task *t, const tldr_problem *p, tldr_error *err);
 
 #endif

@@ -21,6 +21,7 @@ static const struct builder_row {
     {TLDR_TASK_ROLL, TLDR_MODEL_CONSISTENT, TLDR_SEQ_IMPLICIT, tldr_build_roll_rods},
     {TLDR_TASK_ROLL, TLDR_MODEL_CONSISTENT, TLDR_SEQ_SCHEDULED, tldr_build_roll_scheduled},
     {TLDR_TASK_CLIMB, TLDR_MODEL_CONSISTENT, TLDR_SEQ_IMPLICIT, tldr_build_climb},
+    {TLDR_TASK_CLIMB, TLDR_MODEL_CONSISTENT, TLDR_SEQ_SCHEDULED, tldr_build_climb_scheduled},
 };
 
 static const struct builder_row *find_builder(const tldr_problem *p)

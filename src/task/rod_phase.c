@@ -225,6 +225,35 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
     return st;
 }
 
+void tldr_rod_schedule_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m, int pusher,
+                              int slide_back)
+{
+    const int K = cp->K;
+    const double Mg = cp->M * cp->g;
+    for (int i = 0; i < K; i++) {
+        const int lg = tldr_task_out(m, "lamgap_%d", i), lv = tldr_task_out(m, "lam_vt_%d", i);
+        const int tc = tldr_task_out(m, "tip_cone_m_%d", i), g = tldr_task_out(m, "gap_%d", i);
+        const int vt = tldr_task_out(m, "vt_%d", i);
+        const int il = tldr_consistent_iu_lambda(K, i), it = tldr_consistent_iu_T(K, i);
+        ph->c_lo[lg] = ph->c_lo[lv] = -INFINITY;
+        ph->c_hi[lg] = ph->c_hi[lv] = INFINITY;
+        if (i == pusher) {
+            ph->c_lo[g] = ph->c_hi[g] = 0.0;
+            if (slide_back) {
+                ph->c_hi[vt] = 0.0;
+                ph->c_scale[vt] = cp->v_max;
+            }
+            ph->u_guess[il] = 0.1 * Mg; /* a light push; the solver finds the real one */
+            ph->u_guess[it] = cp->mu_t * ph->u_guess[il];
+        } else {
+            ph->u_lo[il] = ph->u_hi[il] = 0.0;
+            ph->u_lo[it] = ph->u_hi[it] = 0.0;
+            ph->c_lo[tc] = -INFINITY;
+            ph->c_hi[tc] = INFINITY;
+        }
+    }
+}
+
 tldr_status tldr_rod_neighbour_contacts(const tldr_consistent_params *cp, tldr_task *t, int phase,
                                         const tldr_phase *ph, const tldr_model *m, tldr_neighbour_sides sides,
                                         tldr_error *err)

@@ -37,6 +37,14 @@ tldr_status tldr_rod_neighbour_contacts(const tldr_consistent_params *cp, tldr_t
                                         const tldr_phase *ph, const tldr_model *m, tldr_neighbour_sides sides,
                                         tldr_error *err);
 
+/* A phase of a fixed contact order (scheduled roll or climb) with `pusher` (a rod, or TLDR_SCHEDULE_NONE for a coast):
+ * its tip stays on the ground (gap = 0) and pushes, lambda >= 0 with T = mu_t lambda, and with `slide_back` its tip
+ * slides backward or sticks (vt <= 0, where that friction law holds); every other rod carries no ground force
+ * (lambda = T = 0, its tip-cone row dropped). The relaxed complementarity outputs are left unbounded: a fixed order
+ * needs none. Also a light push as the pusher's force guess. */
+void tldr_rod_schedule_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m, int pusher,
+                              int slide_back);
+
 /* The sphere on flat ground: it carries at least limits.min_shell_force of the weight (no lift-off, with a
  * margin) and stays inside its friction cone (with limits.friction_margin). */
 void tldr_rod_sphere_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,

@@ -28,8 +28,14 @@ tldr_status tldr_roll_schedule_derive(const tldr_problem *p, int *entry, int *n,
     if (p->task.type != TLDR_TASK_ROLL || p->model != TLDR_MODEL_CONSISTENT)
         return tldr_error_set(err, TLDR_ERR_INPUT, "%s: a derived schedule needs task roll with model consistent",
                               p->source_path);
-    const int K = p->robot.rods.count;
     const double target = p->task.target_roll_given ? p->task.target_roll_rad : p->task.distance_m / p->robot.radius_m;
+    return tldr_roll_schedule_derive_to(p, target, p->task.end_at_rest, entry, n, err);
+}
+
+tldr_status tldr_roll_schedule_derive_to(const tldr_problem *p, double target, int brake, int *entry, int *n,
+                                         tldr_error *err)
+{
+    const int K = p->robot.rods.count;
     const double zmax = zeta_max_of(p), tol = 1e-9;
     /* passes under the centre at theta in [0, target + zeta_max): the roll's pushers, then the brake candidate */
     pass ps[4 * TLDR_MAX_SCHEDULE];
@@ -61,9 +67,35 @@ tldr_status tldr_roll_schedule_derive(const tldr_problem *p, int *entry, int *n,
         entry[m++] = ps[k].rod;
     }
     /* the brake: in front of the centre at the target, within reach of the stroke */
-    if (p->task.end_at_rest && k < np && ps[k].theta - target < zmax && m < TLDR_MAX_SCHEDULE &&
+    if (brake && k < np && ps[k].theta - target < zmax && m < TLDR_MAX_SCHEDULE &&
         (m == 0 || entry[m - 1] != ps[k].rod))
         entry[m++] = ps[k].rod;
     *n = m;
     return TLDR_OK;
 }
+
+double tldr_roll_pass_after(const tldr_consistent_params *cp, int rod, double from)
+{
+    double th = fmod(-(cp->phase + TLDR_TWO_PI * rod / cp->K) - from, TLDR_TWO_PI);
+    if (th <= 0) th += TLDR_TWO_PI;
+    return from + th;
+}
+
+void tldr_roll_schedule_boundaries(const tldr_consistent_params *cp, const int *entry, int n, double target, double *b)
+{
+    const double zmax = acos(cp->r / (cp->r + cp->l_max));
+    /* end of the previous pusher's window [rad] */
+    double prev_end = entry[0] == TLDR_SCHEDULE_NONE ? NAN : tldr_roll_pass_after(cp, entry[0], -zmax) + zmax;
+    b[0] = 0.0;
+    b[n] = target;
+    for (int j = 1; j < n; j++) {
+        b[j] = b[j - 1];
+        const int q = entry[j];
+        if (q == TLDR_SCHEDULE_NONE) continue;
+        const double th = tldr_roll_pass_after(cp, q, b[j - 1] - zmax); /* q's window that can still push */
+        if (th >= target) b[j] = 0.5 * (b[j - 1] + target);
+        else b[j] = fmin(fmax(isfinite(prev_end) ? 0.5 * (th + prev_end) : th, b[j - 1]), target);
+        prev_end = th + zmax;
+    }
+}
+

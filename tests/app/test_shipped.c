@@ -12,7 +12,8 @@
 #include "solve_util.h"
 #include "tap.h"
 
-static const char *const shipped[] = {"roll-ideal", "roll-effort", "leverage", "paper-push", "roll", "obstacle"};
+static const char *const shipped[] = {"roll-ideal", "roll-effort", "leverage", "paper-push", "roll", "obstacle",
+                                      "climb-scheduled"};
 
 /* Compares the solution's states with the reference CSV (rows = collocation points in phase order). */
 static double schedule_deviation(const tldr_solution *s, const char *csv, int *rows_out)

@@ -28,7 +28,7 @@ int main(int argc, char **argv)
         tap_ok(0, "usage: test_shipped_verdicts PROJECT_ROOT");
         return tap_done();
     }
-    const char *const rods[] = {"roll", "leverage", "obstacle"};
+    const char *const rods[] = {"roll", "leverage", "obstacle", "climb-scheduled"};
     for (size_t k = 0; k < sizeof rods / sizeof rods[0]; k++) verdict_of(argv[1], rods[k]);
     return tap_done();
 }

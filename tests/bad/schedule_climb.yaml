@@ -8,3 +8,4 @@ task:
   step_height: 0.06
 contact:
   sequencing: scheduled
+  schedule: [9, 8]

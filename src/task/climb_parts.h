@@ -1,0 +1,35 @@
+/* Pieces shared by the two climb builders (build_climb.c: contact-implicit; build_climb_scheduled.c: a fixed order
+ * of pushes). Private to src/task. */
+#ifndef TLDR_TASK_CLIMB_PARTS_H
+#define TLDR_TASK_CLIMB_PARTS_H
+
+#include "task/builder.h"
+
+/* The climb's pre-solve physics checks (stroke > step height; from rest at the edge, the static force at pivot
+ * onset within the plan's force): TLDR_ERR_INFEASIBLE with the number that makes it impossible. */
+tldr_status tldr_climb_presolve_checks(const tldr_problem *p, const tldr_consistent_params *cp, tldr_error *err);
+
+/* What every climb task carries: rods, step, margin, failure hint, post-solve checks (tips against the step,
+ * energy, idle tips). TLDR_ERR_INPUT for objectives a rolling climb cannot have. */
+tldr_status tldr_climb_task_setup(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp,
+                                  tldr_error *err);
+
+/* Phase R's start: at theta = 0 at rest, every rod retracted and at rest. */
+void tldr_climb_start_retracted_at_rest(tldr_phase *ph, int K);
+
+/* A pivot phase start from rest at the edge: the sphere at rest at theta_e, every rod at rest (wherever the plan
+ * sets it: the robot sets its rods on the lower ground before the plan's t = 0). */
+void tldr_climb_start_at_edge_at_rest(const tldr_consistent_params *cp, tldr_phase *ph);
+
+/* The edge's support in a pivot phase (ph uses m, mode E): phi in [0, phi0], R_n >= limits.min_edge_force M g
+ * within the edge's friction cone, the sphere clear of the lower ground, no tip inside the step. With `last`, the
+ * end of the climb: phi = 0 (on the top), still moving forward, the centre of mass task.margin beyond the edge. */
+tldr_status tldr_climb_edge_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
+                                    const tldr_model *m, int last, tldr_error *err);
+
+/* Links pivot phase `phase` to the roll phase before it: continuity with task.arrive_at_rest, else the edge impact
+ * (angular momentum about the edge conserved, model/consistent_impact.h). */
+tldr_status tldr_climb_link_edge(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp, int phase,
+                                 tldr_error *err);
+
+#endif
