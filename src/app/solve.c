@@ -133,6 +133,19 @@ static void print_climb_statics(FILE *out, const tldr_problem *p, const tldr_tas
                  "friction_margin)\n", cs.edge_friction_needed, t->rods.mu_E, (1.0 - p->limits.friction_margin) * t->rods.mu_E);
 }
 
+/* The fixed contact order of a scheduled task (derived or given), one phase per entry, as a comment. */
+static void print_schedule(FILE *out, const tldr_task *t)
+{
+    if (!t->nschedule) return;
+    fprintf(out, "# contact schedule (%s), one phase each:", t->schedule_derived ? "derived" : "given");
+    for (int j = 0; j < t->nschedule && j < t->nphases; j++) {
+        if (t->schedule[j] == TLDR_SCHEDULE_NONE) fprintf(out, " %s", j ? "| none" : "none");
+        else fprintf(out, " %s%d", j ? "| " : "", t->schedule[j]);
+        fprintf(out, " (%s)", t->phase[j].support == TLDR_SUPPORT_EDGE ? "pivot" : "roll");
+    }
+    fprintf(out, "\n");
+}
+
 tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
 {
     tldr_problem p;
@@ -143,11 +156,16 @@ tldr_status tldr_app_check(const char *path, FILE *out, tldr_error *err)
     int n_ipopt = 0;
     if (st == TLDR_OK) st = tldr_app_ipopt_options(&p, ipopt, &n_ipopt, err); /* solver.ipopt: Ipopt's to check */
     if (st == TLDR_OK && out) tldr_problem_print(out, &p);
-    if (st == TLDR_OK && out && p.task.type == TLDR_TASK_CLIMB) {
+    const int scheduled = p.contact.sequencing == TLDR_SEQ_SCHEDULED;
+    if (st == TLDR_OK && out && (p.task.type == TLDR_TASK_CLIMB || scheduled)) {
         tldr_task *t = NULL;
         tldr_error terr = {0};
-        if (tldr_task_build(&t, &p, &terr) == TLDR_OK) print_climb_statics(out, &p, t);
-        else fprintf(out, "# %s\n", terr.msg); /* a climb the pre-solve checks refuse: say why, as solve would */
+        if (tldr_task_build(&t, &p, &terr) == TLDR_OK) {
+            if (p.task.type == TLDR_TASK_CLIMB) print_climb_statics(out, &p, t);
+            print_schedule(out, t);
+        } else {
+            fprintf(out, "# %s\n", terr.msg); /* a task the pre-solve checks refuse: say why, as solve would */
+        }
         tldr_task_free(t);
     }
     return st;

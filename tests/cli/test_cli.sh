@@ -43,6 +43,13 @@ grep -q "bad.yaml:4:[0-9]*: .*mass" "$tmp/stderr"; ok $? "message is FILE:LINE:C
 ok $(( rc != 0 )) "check problems/roll-ideal.yaml exits 0 (got $rc)"
 grep -q "gravity" "$tmp/checked.yaml"; ok $? "check prints defaulted keys"
 "$exe" check "$tmp/checked.yaml" >/dev/null 2>&1; ok $? "check's output is itself a valid problem file"
+# a scheduled climb: check prints the statics and the derived contact order, rolling then pivoting, one phase each
+"$exe" check "$root/problems/climb-scheduled.yaml" >"$tmp/checked-climb.yaml" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "check problems/climb-scheduled.yaml exits 0 (got $rc)"
+grep -q "^# contact schedule (derived), one phase each: none (roll) | 0 (roll) | 9 (roll) | none (roll) | none (pivot) | 9 (pivot) | none (pivot)$" "$tmp/checked-climb.yaml"
+ok $? "check prints the derived climb schedule: $(grep '^# contact schedule' "$tmp/checked-climb.yaml")"
+grep -q "^#   at onset" "$tmp/checked-climb.yaml"; ok $? "check prints the climb statics"
+"$exe" check "$tmp/checked-climb.yaml" >/dev/null 2>&1; ok $? "check's output of a scheduled climb is itself a valid problem file"
 
 # A good solve writes both files atomically (no temporaries left).
 "$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"; rc=$?
