@@ -22,7 +22,7 @@
 #define TLDR_TASK_MAX_MODELS 160 /* physics, wrappers and jump maps over all phases */
 #define TLDR_TASK_MAX_RELAXED 256
 #define TLDR_TASK_MAX_LADDER 16
-#define TLDR_TASK_MAX_ROLES 512
+#define TLDR_TASK_MAX_ROLES 4096 /* up to 4 per rod and phase: 32 rods over 32 scheduled phases */
 #define TLDR_TASK_MAX_FINDINGS 32
 
 /* What a variable means to an objective (objective.c): builders declare roles, objectives weight them. */

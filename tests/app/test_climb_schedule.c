@@ -80,6 +80,18 @@ static void check_derived(const tldr_problem *p)
     tap_ok(t->clock_state >= 0 && t->phase[0].support == TLDR_SUPPORT_EDGE && !t->phase[0].entry,
            "climb from the edge: all pivot phases, a clock state for fixed-time objectives");
     tldr_task_free(t);
+
+    tldr_problem many = *p; /* the climb gallery's earth-16-s20-h75: 16 rods, many pushes */
+    many.robot.rods.count = 16;
+    many.robot.rods.stroke_m = 0.2;
+    many.task.step_height_m = 0.15;
+    many.world.gravity_mps2 = 9.81;
+    t = NULL;
+    const tldr_status built = tldr_task_build(&t, &many, &err);
+    tap_ok(built == TLDR_OK && t->nphases >= 10,
+           "16 rods, 0.2 m stroke, 0.15 m step: the scheduled task builds (%s; %d phases, %d objective roles)",
+           err.msg, t ? t->nphases : 0, t ? t->nroles : 0);
+    tldr_task_free(t);
 }
 
 static void check_solve(const tldr_problem *p)
