@@ -88,6 +88,10 @@ static tldr_status solve_first_mesh(const tldr_task *t, const tldr_pipeline_sett
             if (st == TLDR_OK) {
                 *rec = tried;
                 rec->warm.used = 1;
+                const double J = res->final.solution.objective, Jw = rec->warm.objective;
+                if (Jw < J - 1e-6 * fabs(J)) /* a local optimum the contact order had found, left for a worse one */
+                    tldr_findings_warn(&res->findings, "the scheduled solution that started this solve was better "
+                                       "(objective %.9g against %.9g): contact.sequencing: scheduled keeps it", Jw, J);
                 return TLDR_OK;
             }
             if (st != TLDR_ERR_NOT_CONVERGED) return tldr_error_set(err, st, "%s", werr.msg);

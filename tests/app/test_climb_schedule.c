@@ -6,7 +6,8 @@
  * - the solve: converged, only the scheduled rod bears on the ground in each phase and its tip stays on it, the
  *   sphere ends on the top with the centre of mass beyond the edge, the edge carries its margin;
  * - the retry ladder contact.warm_start scheduled for a climb: the scheduled solve first, the contact-implicit one
- *   from its solution (two phases made of seven), converged. */
+ *   from its solution (two phases made of seven), converged; ending worse than the schedule it started from, it says
+ *   so in a warning. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -159,6 +160,11 @@ static void check_solve(const tldr_problem *p)
            "warm_start scheduled: the 7-phase scheduled solution starts the 2-phase implicit climb, which converges "
            "(%s; %d + %d iterations, objective %.6f s after %.6f s scheduled)", rep.err.msg, w->iterations,
            rep.res.record.iterations, rep.res.final.solution.objective, w->objective);
+    const double J = rep.res.final.solution.objective;
+    const int worse = wst == TLDR_OK && w->objective < J - 1e-6 * fabs(J);
+    const int warned = strstr(rep.res.findings.warnings, "the scheduled solution that started this solve was better") != NULL;
+    tap_ok(worse && warned, "the implicit climb ends worse than its scheduled start, and a warning says so (%s)",
+           rep.res.findings.warnings);
     solved_free(&rep);
 }
 
