@@ -162,7 +162,8 @@ static void check_solve(const tldr_problem *p)
            rep.res.record.iterations, rep.res.final.solution.objective, w->objective);
     const double J = rep.res.final.solution.objective;
     const int worse = wst == TLDR_OK && w->objective < J - 1e-6 * fabs(J);
-    const int warned = strstr(rep.res.findings.warnings, "the scheduled solution that started this solve was better") != NULL;
+    const char *said = "the scheduled solution that started this solve was better";
+    const int warned = strstr(rep.res.findings.warnings, said) != NULL;
     tap_ok(worse && warned, "the implicit climb ends worse than its scheduled start, and a warning says so (%s)",
            rep.res.findings.warnings);
     solved_free(&rep);
