@@ -77,7 +77,7 @@ static tldr_status derive(const tldr_problem *p, const tldr_consistent_params *c
          * the ground from a rising centre. Either coast may shrink to TLDR_SCHED_MIN_PHASE_S */
         if (s->n == TLDR_MAX_SCHEDULE)
             return tldr_error_set(err, TLDR_ERR_INPUT, "%s: the derived climb schedule has more than %d entries",
-                                  p->source_path, TLDR_MAX_SCHEDULE - 1);
+                                  p->source_path, TLDR_MAX_SCHEDULE);
         for (int j = s->n; j > s->nroll; j--) {
             s->entry[j] = s->entry[j - 1];
             s->lambda_N[j] = s->lambda_N[j - 1];
@@ -85,7 +85,7 @@ static tldr_status derive(const tldr_problem *p, const tldr_consistent_params *c
         }
         s->entry[s->nroll] = TLDR_SCHEDULE_NONE;
         s->lambda_N[s->nroll] = 0.0;
-        s->b[s->nroll + 1] = theta_e + 0.5 * (s->b[s->nroll + 2] - theta_e) * 0.2;
+        s->b[s->nroll + 1] = theta_e + 0.1 * (s->b[s->nroll + 2] - theta_e); /* over a tenth of the pusher's range */
         s->n++;
     }
     return TLDR_OK;
