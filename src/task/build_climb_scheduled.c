@@ -34,6 +34,12 @@ typedef struct climb_schedule {
     double lambda_N[TLDR_MAX_SCHEDULE]; /* pivot entries: the static tip force at their middle angle [N] */
 } climb_schedule;
 
+static tldr_status too_long(const tldr_problem *p, tldr_error *err)
+{
+    return tldr_error_set(err, TLDR_ERR_INPUT, "%s: the derived climb schedule has more than %d entries",
+                          p->source_path, TLDR_MAX_SCHEDULE);
+}
+
 static tldr_status derive(const tldr_problem *p, const tldr_consistent_params *cp, climb_schedule *s, tldr_error *err)
 {
     const double theta_e = tldr_consistent_edge_theta(cp), phi0 = tldr_consistent_edge_phi0(cp);
@@ -46,8 +52,7 @@ static tldr_status derive(const tldr_problem *p, const tldr_consistent_params *c
             /* a coast into the edge: the impact changes the roll rate at once, and a tip on the ground there would
              * be driven into it (the jump map has no tip impulse) */
             if (s->nroll == TLDR_MAX_SCHEDULE)
-                return tldr_error_set(err, TLDR_ERR_INPUT, "%s: the derived climb schedule has more than %d entries",
-                                      p->source_path, TLDR_MAX_SCHEDULE);
+                return too_long(p, err);
             s->b[s->nroll] = s->b[s->nroll - 1] + 0.8 * (theta_e - s->b[s->nroll - 1]);
             s->entry[s->nroll++] = TLDR_SCHEDULE_NONE;
         }
@@ -60,8 +65,7 @@ static tldr_status derive(const tldr_problem *p, const tldr_consistent_params *c
         const int rod = tldr_climb_static_push(cp, phi).rod, q = rod < 0 ? TLDR_SCHEDULE_NONE : rod;
         if (s->n > s->nroll && s->entry[s->n - 1] == q) continue;
         if (s->n == TLDR_MAX_SCHEDULE)
-            return tldr_error_set(err, TLDR_ERR_INPUT, "%s: the derived climb schedule has more than %d entries",
-                                  p->source_path, TLDR_MAX_SCHEDULE);
+            return too_long(p, err);
         const double at = k == 0 ? phi0 : phi + 0.5 * phi0 / PIVOT_SAMPLES; /* between the two samples */
         if (s->n > s->nroll) {
             s->b[s->n] = theta_e + phi0 - at;
@@ -76,8 +80,7 @@ static tldr_status derive(const tldr_problem *p, const tldr_consistent_params *c
         /* and out of it: after the impact the sphere pivots on its momentum while the first pusher's tip reaches
          * the ground from a rising centre. Either coast may shrink to TLDR_SCHED_MIN_PHASE_S */
         if (s->n == TLDR_MAX_SCHEDULE)
-            return tldr_error_set(err, TLDR_ERR_INPUT, "%s: the derived climb schedule has more than %d entries",
-                                  p->source_path, TLDR_MAX_SCHEDULE);
+            return too_long(p, err);
         for (int j = s->n; j > s->nroll; j--) {
             s->entry[j] = s->entry[j - 1];
             s->lambda_N[j] = s->lambda_N[j - 1];
