@@ -18,11 +18,12 @@ world:
     sphere: 0.5
     tip: 0.5
 limits:
-  touchdown_time: 0.3      # s: a tip slows to 0.02 m/s + gap / 0.3 s as it nears the ground (default 0.1). The plant's
+  touchdown_time: 0.35     # s: a tip slows to 0.02 m/s + gap / 0.35 s as it nears the ground (default 0.1). The plant's
                            # ground gives under the shell, so tips meet it a few mm early. Measured on this roll: at
-                           # 0.1 s the plan (4.338 s) fails its replay (rod 0 lags 5.4 mm) and 1 of 20 samples of a
-                           # +-20 % friction, +-5 % mass spread verifies; at 0.3 s (4.606 s) it verifies, and 13 did
-                           # (19 now that its end wedge is capped, limits.rest_preload_max)
+                           # 0.1 s the plan (4.338 s) fails its replay (rod 0 lags 5.4 mm); at 0.3 s (4.60632 s) it
+                           # verifies and 19 of 20 samples of a +-10 % friction, +-5 % mass spread do (one has rod 8
+                           # land at 0.0502 m/s); at 0.35 s (4.61819 s) all 20 do, at +-20 % too, and so do 200 of
+                           # 200 more (seeds 2 and 3, 50 samples each, friction +-10 % and +-20 %)
 task:
   type: roll
   target_roll: 1.0         # rad (0.4 m of travel)

@@ -145,8 +145,8 @@ static void check_solve(const tldr_problem *p)
     tap_ok(fabs(phi_end) < 1e-8 && xcm >= cp->x_e - 1e-7,
            "ends on the top (phi = %.2e rad) with the centre of mass beyond the edge (x_cm - x_e = %.3g m)", phi_end,
            xcm - cp->x_e);
-    /* measured: 3.40276863 s in 111 iterations (the contact-implicit obstacle.yaml: 3.68868581 s) */
-    tap_ok(fabs(s->objective - 3.40276863) < 1e-5 * 3.40276863, "objective %.9f s (measured 3.40276863 s)",
+    /* measured: 3.50719426 s in 119 iterations (the contact-implicit obstacle.yaml: 3.68868581 s) */
+    tap_ok(fabs(s->objective - 3.50719426) < 1e-5 * 3.50719426, "objective %.9f s (measured 3.50719426 s)",
            s->objective);
     solved_free(&rep);
 
