@@ -33,6 +33,9 @@ test('verification_plan', executable('test_verification_plan', 'test_verificatio
 test('shipped_verdicts', executable('test_shipped_verdicts', 'test_shipped_verdicts.c',
   include_directories : test_inc, dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap',
   suite : 'app', timeout : 60)
+test('shipped_spread', executable('test_shipped_spread', 'test_shipped_spread.c',
+  include_directories : test_inc, dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap',
+  suite : ['app', 'slow'], timeout : 600)
 test('homotopy_tol', executable('test_homotopy_tol', 'test_homotopy_tol.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app',
   env : solve_env, timeout : 60)
