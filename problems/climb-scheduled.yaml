@@ -46,9 +46,9 @@ limits:
   touchdown_time: 0.3      # s, as in obstacle.yaml: tips slow down earlier before they land
   speed_margin: 0.3        # the plan's rod speeds stay within 0.7 max_speed = 0.14 m/s (default 0.1: 0.18 m/s). After
                            # the edge impact the plant's rod 9 runs faster than the plan to keep its foot down; with
-                           # 0.1 (3.40277 s) 10 of 20 samples of a +-10 % friction, +-5 % mass spread verify (most
-                           # with rod 9 over 0.22 m/s or landing at 0.05 m/s), with 0.3 (3.50719 s) 19 of 20 do, and
-                           # 92 of 100 with seeds 2 and 3 (0.1: 58). 0.25: 18 of 20; 0.35: the plan fails its replay
+                           # 0.1 (3.40278 s) 10 of 20 samples of a +-10 % friction, +-5 % mass spread verify (most
+                           # with rod 9 over 0.22 m/s or landing at 0.05 m/s), with 0.3 (3.50796 s) 19 of 20 do, and
+                           # 92 of 100 with seeds 2 and 3 (0.1: 58); 0.25 and 0.28: 19, 0.35: 16, 0.4: 15
   pivot_land_first: true   # in the pivot a rod pushes only once its foot is down at the point before: no force
                            # ramped in while the foot is in the air (which the firmware table cannot play)
 contact:

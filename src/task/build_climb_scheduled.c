@@ -146,6 +146,7 @@ static tldr_status add_entry(tldr_task *t, const tldr_problem *p, const tldr_con
         }
     } else {
         if ((st = tldr_climb_edge_support(p, cp, ph, m, j == s->n - 1, err)) != TLDR_OK) return st;
+        if (j == s->n - 1) tldr_climb_end_front_rods_flush(cp, theta_e + tldr_consistent_edge_phi0(cp), ph);
         if (j > s->nroll) st = tldr_ocp_link_all(t->spec, j, err);
         else if (s->nroll > 0) st = tldr_climb_link_edge(t, p, cp, j, err);
         else tldr_climb_start_at_edge_at_rest(cp, ph);

@@ -61,6 +61,50 @@ static tldr_status step_check(const tldr_task *t, const tldr_ocp *ocp, const tld
     return TLDR_OK;
 }
 
+/* Rod i's angle from the downward vertical at roll angle theta, in (-pi, pi]; < 0: ahead of the contact point. */
+static double rod_zeta(const tldr_consistent_params *cp, double theta_rad, int i)
+{
+    return remainder(theta_rad + cp->phase + 2.0 * TLDR_PI * i / cp->K, 2.0 * TLDR_PI);
+}
+
+static int ahead_and_below(double zeta) { return zeta >= -0.5 * TLDR_PI && zeta <= 0.0; }
+
+void tldr_climb_end_front_rods_flush(const tldr_consistent_params *cp, double theta_end_rad, tldr_phase *ph)
+{
+    for (int i = 0; i < cp->K; i++)
+        if (ahead_and_below(rod_zeta(cp, theta_end_rad, i)))
+            ph->xf_hi[tldr_consistent_ix_l(cp->K, i)] = TLDR_CLIMB_END_FLUSH_M;
+}
+
+/* The end of a climb held as the sphere rolls on over the top (tldr_climb_end_front_rods_flush says why): the rod
+ * ahead of the contact and below the centre that ends farthest out, and how much farther the sphere rolls before
+ * its tip meets the top (|zeta| - acos(r / (r + l)); 0 if it is already down). Warns above 1.1 times the flush
+ * length: a rod at the scheduled climb's bound within the solver's tolerance is flush. */
+static tldr_status end_front_rods_check(const tldr_task *t, const tldr_ocp *ocp, const tldr_solution *s,
+                                        tldr_findings *out, tldr_error *err)
+{
+    (void)ocp;
+    (void)err;
+    const tldr_consistent_params *cp = &t->rods;
+    const tldr_phase_solution *pl = &s->phases[s->nphases - 1];
+    const double *xf = pl->x + (size_t)(pl->npoints - 1) * pl->nx;
+    int worst = -1;
+    double l_worst = 1.1 * TLDR_CLIMB_END_FLUSH_M, zeta_worst = 0;
+    for (int i = 0; i < cp->K; i++) {
+        const double zeta = rod_zeta(cp, xf[0], i), l = xf[tldr_consistent_ix_l(cp->K, i)];
+        if (ahead_and_below(zeta) && l > l_worst) { worst = i; l_worst = l; zeta_worst = zeta; }
+    }
+    tldr_findings_add(out, "end_front_rod", "rod", worst);
+    if (worst < 0) return TLDR_OK;
+    const double strike = fmax(0.0, fabs(zeta_worst) - acos(cp->r / (cp->r + l_worst)));
+    tldr_findings_add(out, "end_front_rod", "extension_m", l_worst);
+    tldr_findings_add(out, "end_front_rod", "strikes_after_rad", strike);
+    tldr_findings_warn(out, "rod %d ends %.3g mm out, %.2f rad ahead of the contact: held there as the sphere rolls on "
+                            "over the top, its tip meets the top after %.2f rad more", worst, 1e3 * l_worst,
+                       -zeta_worst, strike);
+    return TLDR_OK;
+}
+
 tldr_status tldr_climb_presolve_checks(const tldr_problem *p, const tldr_consistent_params *cp, tldr_error *err)
 {
     if (!(cp->l_max > cp->h))
@@ -101,6 +145,7 @@ tldr_status tldr_climb_task_setup(tldr_task *t, const tldr_problem *p, const tld
     t->margin_m = p->task.margin_m;
     t->failure_hint = climb_hint;
     t->post_solve[t->npost++] = step_check;
+    t->post_solve[t->npost++] = end_front_rods_check;
     t->post_solve[t->npost++] = tldr_rod_energy_report;
     t->post_solve[t->npost++] = tldr_rod_idle_tip_report;
     return TLDR_OK;

@@ -27,6 +27,18 @@ void tldr_climb_start_at_edge_at_rest(const tldr_consistent_params *cp, tldr_pha
 tldr_status tldr_climb_edge_support(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph,
                                     const tldr_model *m, int last, tldr_error *err);
 
+/* A climb ends on the top still rolling, and the firmware then holds the last extensions: a rod extended ahead of
+ * the contact point would strike the top as the sphere rolls on (problems/climb-scheduled.yaml with speed_margin 0.32
+ * ended with rod 7 41.6 mm out, 0.64 rad ahead, and its tip met the top 0.2 rad later, in the replay's settling).
+ * So every rod whose angle from the downward vertical at the end (theta_end_rad + phase + 2 pi i / K, known: a
+ * climb ends at phi = 0) lies in [-pi/2, 0], ahead and below the centre, ends at most TLDR_CLIMB_END_FLUSH_M out,
+ * flush with the shell as the plant counts a foot (verify.flush_m). Sets ph's final bounds on those l_i. The
+ * scheduled climb sets them; the contact-implicit climb does not (with them, obstacle.yaml's homotopy ended in
+ * another basin, 4.61266 s, whose plan fails its replay), and every climb's solve warns when its end has such a rod
+ * out. */
+#define TLDR_CLIMB_END_FLUSH_M 1e-3
+void tldr_climb_end_front_rods_flush(const tldr_consistent_params *cp, double theta_end_rad, tldr_phase *ph);
+
 /* Links pivot phase `phase` to the roll phase before it: continuity with task.arrive_at_rest, else the edge impact
  * (angular momentum about the edge conserved, model/consistent_impact.h). */
 tldr_status tldr_climb_link_edge(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp, int phase,

@@ -154,7 +154,7 @@ struct tldr_task {
      * pipeline starts from it and falls back to the straight lines when the homotopy fails from it. NULL: none. */
     tldr_task_guess initial_guess;
     int npost;
-    tldr_task_post_solve post_solve[4]; /* run in order after a solve */
+    tldr_task_post_solve post_solve[6]; /* run in order after a solve */
     char warnings[1024]; /* pre-solve physics warnings ("" if none) */
 };
 

@@ -95,6 +95,49 @@ static void check_derived(const tldr_problem *p)
     tldr_task_free(t);
 }
 
+static double finding(const tldr_findings *f, const char *group, const char *key)
+{
+    for (int k = 0; k < f->n; k++)
+        if (strcmp(f->item[k].group, group) == 0 && strcmp(f->item[k].key, key) == 0) return f->item[k].value;
+    return NAN;
+}
+
+/* The climb ends rolling on over the top with its last extensions held: the rods ahead of the contact and below the
+ * centre (angle from the downward vertical in [-pi/2, 0] at the end) must end flush, and the post-solve check must
+ * name such a rod when one is out: forced here to full stroke, with the expected roll before its tip meets the top
+ * computed from the geometry (tip height (r + l) cos zeta = r). */
+static void check_end_front_rods(solved *rep)
+{
+    const tldr_task *t = rep->task;
+    const tldr_consistent_params *cp = &t->rods;
+    tldr_solution *s = &rep->res.final.solution;
+    tldr_phase_solution *pl = &s->phases[s->nphases - 1];
+    double *xf = pl->x + (size_t)(pl->npoints - 1) * pl->nx;
+    double l_ahead = 0, strike_want = INFINITY;
+    int ahead = 0, rod_want = -1;
+    for (int i = 0; i < cp->K; i++) {
+        const double z = remainder(xf[0] + cp->phase + TLDR_TWO_PI * i / cp->K, TLDR_TWO_PI);
+        if (z < -0.5 * TLDR_PI || z > 0) continue;
+        ahead++;
+        l_ahead = fmax(l_ahead, xf[tldr_consistent_ix_l(cp->K, i)]);
+        const double strike = fmax(0.0, -z - acos(cp->r / (cp->r + cp->l_max)));
+        if (rod_want < 0) { rod_want = i; strike_want = strike; } /* equal extensions: the first rod is named */
+    }
+    tap_ok(ahead > 0 && l_ahead <= 1e-3 + 1e-9 && finding(&rep->res.findings, "end_front_rod", "rod") == -1 &&
+               !strstr(rep->res.findings.warnings, "rolls on"),
+           "the %d rods ahead of the contact and below the centre end flush (at most %.3g mm out) and no warning", ahead,
+           1e3 * l_ahead);
+    for (int i = 0; i < cp->K; i++) xf[tldr_consistent_ix_l(cp->K, i)] = cp->l_max;
+    tldr_findings forced = {0};
+    tldr_error err = {0};
+    const int ok = t->post_solve[1](t, rep->res.final.ocp, s, &forced, &err) == TLDR_OK;
+    const double rod = finding(&forced, "end_front_rod", "rod"), strike = finding(&forced, "end_front_rod",
+                                                                                   "strikes_after_rad");
+    tap_ok(ok && rod == rod_want && fabs(strike - strike_want) < 1e-12 && strstr(forced.warnings, "rolls on"),
+           "rods forced to full stroke at the end: rod %.0f named (want %d), its tip meets the top after %.4f rad "
+           "(want %.4f) (%s)", rod, rod_want, strike, strike_want, forced.warnings);
+}
+
 static void check_solve(const tldr_problem *p)
 {
     solved rep;
@@ -145,8 +188,9 @@ static void check_solve(const tldr_problem *p)
     tap_ok(fabs(phi_end) < 1e-8 && xcm >= cp->x_e - 1e-7,
            "ends on the top (phi = %.2e rad) with the centre of mass beyond the edge (x_cm - x_e = %.3g m)", phi_end,
            xcm - cp->x_e);
-    /* measured: 3.50719426 s in 119 iterations (the contact-implicit obstacle.yaml: 3.68868581 s) */
-    tap_ok(fabs(s->objective - 3.50719426) < 1e-5 * 3.50719426, "objective %.9f s (measured 3.50719426 s)",
+    check_end_front_rods(&rep);
+    /* measured: 3.50795514 s in 125 iterations (the contact-implicit obstacle.yaml: 3.68868581 s) */
+    tap_ok(fabs(s->objective - 3.50795514) < 1e-5 * 3.50795514, "objective %.9f s (measured 3.50795514 s)",
            s->objective);
     solved_free(&rep);
 
