@@ -2,6 +2,7 @@
 #ifndef TLDR_TESTS_SOLVE_UTIL_H
 #define TLDR_TESTS_SOLVE_UTIL_H
 
+#include <math.h>
 #include <string.h>
 
 #include "pipeline/pipeline.h"
@@ -32,5 +33,13 @@ static inline void solved_free(solved *s)
 
 /* The solution, the final ocp, phase 0's model. */
 static inline const tldr_solution *solved_solution(const solved *s) { return &s->res.final.solution; }
+
+/* The value of a post-solve finding (summary.json's "group": {"key": value}); NaN when it was not reported. */
+static inline double solved_finding(const tldr_findings *f, const char *group, const char *key)
+{
+    for (int k = 0; k < f->n; k++)
+        if (strcmp(f->item[k].group, group) == 0 && strcmp(f->item[k].key, key) == 0) return f->item[k].value;
+    return NAN;
+}
 
 #endif

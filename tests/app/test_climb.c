@@ -41,13 +41,6 @@ static tldr_status run(double stroke, double force, double distance, solved *rep
 }
 
 /* A post-solve finding by group and key (NAN if absent). */
-static double finding(const tldr_findings *f, const char *group, const char *key)
-{
-    for (int i = 0; i < f->n; i++)
-        if (strcmp(f->item[i].group, group) == 0 && strcmp(f->item[i].key, key) == 0) return f->item[i].value;
-    return NAN;
-}
-
 static int out(const tldr_model *m, const char *name) { return tldr_model_find(m, TLDR_VAR_OUTPUT, name); }
 
 int main(void)
@@ -81,8 +74,8 @@ int main(void)
         const tldr_findings *fd = &rep.res.findings;
         /* the step guard holds at the points; between them, on this unrefined 20-interval mesh, a forward tip
          * swinging past the corner may graze it (measured 1.12 mm by rod 9), and the check must say so */
-        const double dmax = finding(fd, "step_intrusion", "depth_m");
-        tap_ok(dmax <= 2e-3 && (dmax == 0.0) == (finding(fd, "step_intrusion", "rod") == -1) &&
+        const double dmax = solved_finding(fd, "step_intrusion", "depth_m");
+        tap_ok(dmax <= 2e-3 && (dmax == 0.0) == (solved_finding(fd, "step_intrusion", "rod") == -1) &&
                    (dmax == 0.0 || strstr(fd->warnings, "into the step")),
                "rod tips stay within 2 mm of the step between the points, sampled at 10 per interval, and a graze is "
                "reported (deepest %.3g m)", dmax);
@@ -104,8 +97,8 @@ int main(void)
         }
         tldr_findings forced = {0};
         int okc = rep.task->post_solve[0](rep.task, rep.res.final.ocp, &rep.res.final.solution, &forced, &err) == TLDR_OK;
-        const double depth = finding(&forced, "step_intrusion", "depth_m");
-        const double rod = finding(&forced, "step_intrusion", "rod");
+        const double depth = solved_finding(&forced, "step_intrusion", "depth_m");
+        const double rod = solved_finding(&forced, "step_intrusion", "rod");
         tap_ok(okc && want > 1e-3 && depth >= want - 1e-12 && rod >= 0 && strstr(forced.warnings, "into the step"),
                "rods forced to full stroke: intrusion found, %.4g m by rod %.0f (deepest at the points %.4g m)", depth,
                rod, want);

@@ -95,13 +95,6 @@ static void check_derived(const tldr_problem *p)
     tldr_task_free(t);
 }
 
-static double finding(const tldr_findings *f, const char *group, const char *key)
-{
-    for (int k = 0; k < f->n; k++)
-        if (strcmp(f->item[k].group, group) == 0 && strcmp(f->item[k].key, key) == 0) return f->item[k].value;
-    return NAN;
-}
-
 /* The climb ends rolling on over the top with its last extensions held: the rods ahead of the contact and below the
  * centre (angle from the downward vertical in [-pi/2, 0] at the end) must end flush, and the post-solve check must
  * name such a rod when one is out: forced here to full stroke, with the expected roll before its tip meets the top
@@ -123,7 +116,7 @@ static void check_end_front_rods(solved *rep)
         const double strike = fmax(0.0, -z - acos(cp->r / (cp->r + cp->l_max)));
         if (rod_want < 0) { rod_want = i; strike_want = strike; } /* equal extensions: the first rod is named */
     }
-    tap_ok(ahead > 0 && l_ahead <= 1e-3 + 1e-9 && finding(&rep->res.findings, "end_front_rod", "rod") == -1 &&
+    tap_ok(ahead > 0 && l_ahead <= 1e-3 + 1e-9 && solved_finding(&rep->res.findings, "end_front_rod", "rod") == -1 &&
                !strstr(rep->res.findings.warnings, "rolls on"),
            "the %d rods ahead of the contact and below the centre end flush (at most %.3g mm out) and no warning", ahead,
            1e3 * l_ahead);
@@ -131,7 +124,7 @@ static void check_end_front_rods(solved *rep)
     tldr_findings forced = {0};
     tldr_error err = {0};
     const int ok = t->post_solve[1](t, rep->res.final.ocp, s, &forced, &err) == TLDR_OK;
-    const double rod = finding(&forced, "end_front_rod", "rod"), strike = finding(&forced, "end_front_rod",
+    const double rod = solved_finding(&forced, "end_front_rod", "rod"), strike = solved_finding(&forced, "end_front_rod",
                                                                                    "strikes_after_rad");
     tap_ok(ok && rod == rod_want && fabs(strike - strike_want) < 1e-12 && strstr(forced.warnings, "rolls on"),
            "rods forced to full stroke at the end: rod %.0f named (want %d), its tip meets the top after %.4f rad "
