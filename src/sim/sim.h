@@ -97,6 +97,9 @@ typedef struct tldr_sim_verification {
     double ground_N_min, ground_N_min_s, plan_ground_N_min; /* NAN when the plan never uses that support */
     double edge_N_min, edge_N_min_s, plan_edge_N_min;
     double friction_use_ground_max, friction_use_edge_max; /* |T| / (mu N) of the shell contacts */
+    /* the pivot's start: first time the plan's support is the edge, first shell contact with the step (flush feet
+     * included; NAN: never). Their difference is how late the shell meets the edge (< 0: early) */
+    double plan_edge_from_s, edge_first_contact_s;
     /* lift-off: the shell off its planned support; slip: shell sliding where the plan rolls or pivots */
     int liftoff_count, slip_count;
     tldr_sim_interval liftoff[TLDR_SIM_MAX_INTERVALS], slip[TLDR_SIM_MAX_INTERVALS];

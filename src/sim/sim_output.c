@@ -196,6 +196,8 @@ tldr_status tldr_sim_write_verification_json(const tldr_sim *sim, FILE *f, tldr_
     jnum(f, &g, in2, "plan_edge_N_min", v->plan_edge_N_min);
     jnum(f, &g, in2, "friction_use_ground_max", v->friction_use_ground_max);
     jnum(f, &g, in2, "friction_use_edge_max", v->friction_use_edge_max);
+    jnum(f, &g, in2, "plan_edge_from_s", v->plan_edge_from_s);
+    jnum(f, &g, in2, "edge_first_contact_s", v->edge_first_contact_s);
     fprintf(f, "\n%s}", in);
     g = 1;
     jkey(f, &first, in, "lift_off");

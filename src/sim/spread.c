@@ -120,6 +120,7 @@ static void run_sample(const tldr_consistent_params *robot, const tldr_sim_setti
     tldr_error e = {TLDR_OK, ""};
     tldr_sim *sim = NULL;
     tldr_status st = tldr_sim_spread_perturb(robot, settings, spread, k, &rk, &sk, rec, &e);
+    rec->edge_late_s = NAN;
     if (st == TLDR_OK) st = tldr_sim_create(&sim, &rk, &sk, task, &e);
     if (st == TLDR_OK) st = tldr_sim_run(sim, sp, sp_ctx, plan, plan_ctx, &e);
     if (st != TLDR_OK) {
@@ -140,6 +141,7 @@ static void run_sample(const tldr_consistent_params *robot, const tldr_sim_setti
     rec->contact_max_N = v->contact_max_N;
     rec->touchdown_max_mps = v->touchdown_max_mps;
     rec->liftoff_longest_s = v->liftoff_longest_s;
+    rec->edge_late_s = v->edge_first_contact_s - v->plan_edge_from_s;
     snprintf(rec->verdict, sizeof rec->verdict, "%s", v->verdict);
     *cpu_s += v->cpu_s;
     tldr_sim_free(sim);
@@ -346,13 +348,15 @@ tldr_status tldr_sim_spread_write_csv(const tldr_sim_spread_result *r, FILE *f, 
     if (!r || !f) return tldr_error_set(err, TLDR_ERR_INVALID, "spread.csv: NULL argument");
     fputs("sample,f_mu_s,f_mu_t,f_mu_E,f_mass,f_force,f_stiffness,verified,worst_ratio,theta_end [rad],"
           "theta_dot_end [rad/s],x_cm_end [m],tracking_max [m],contact_max [N],touchdown_max [m/s],"
-          "liftoff_longest [s],verdict\n", f);
+          "liftoff_longest [s],edge_late [s],verdict\n", f);
     for (int k = 0; k < r->samples; k++) {
         const tldr_sim_spread_sample *s = &r->sample[k];
         fprintf(f, "%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,", s->index, s->f_mu_s,
                 s->f_mu_t, s->f_mu_E, s->f_mass, s->f_force, s->f_stiffness, s->verified, s->worst_ratio,
                 s->theta_end_rad, s->theta_dot_end_radps, s->x_cm_end_m, s->tracking_max_m, s->contact_max_N,
                 s->touchdown_max_mps, s->liftoff_longest_s);
+        if (!isnan(s->edge_late_s)) fprintf(f, "%.9g", s->edge_late_s); /* empty: no pivot, or never on the step */
+        fputc(',', f);
         fputc('"', f); /* RFC 4180 quoting: the verdict has commas */
         for (const char *c = s->verdict; *c; c++) {
             if (*c == '"') fputc('"', f);

@@ -40,6 +40,8 @@ typedef struct tldr_sim_spread_sample {
     double worst_ratio;
     double theta_end_rad, theta_dot_end_radps, x_cm_end_m;
     double tracking_max_m, contact_max_N, touchdown_max_mps, liftoff_longest_s;
+    double edge_late_s; /* first shell contact with the step - the plan's first pivot time (< 0: early; NAN: no
+                         * pivot planned, or the shell never met the step) */
     char verdict[TLDR_SIM_VERDICT_LEN];
 } tldr_sim_spread_sample;
 

@@ -45,6 +45,7 @@ void sim_verify_begin(tldr_sim *sim)
     v->x_cm_goal_m = sim->robot.x_e + sim->task.margin_m;
     v->ground_N_min = v->plan_ground_N_min = v->edge_N_min = v->plan_edge_N_min = INFINITY;
     v->ground_N_min_s = v->edge_N_min_s = NAN;
+    v->plan_edge_from_s = v->edge_first_contact_s = NAN;
     v->touchdown_s = v->touchdown_peak_N = v->contact_max_s = NAN;
     v->energy0_J = sim->E0_J;
     v->edge_impact_mps = v->edge_impact_peak_N = NAN;
@@ -103,7 +104,14 @@ static void observe_support(tldr_sim *sim, double t, double dt, const double *y)
     const int mode = sim->plan_valid ? (int)sim->plan.support : (sim->task.kind == TLDR_SIM_ROLL ? 0 : -1);
     double gsum, ssum;
     support_sums(sim, y, &gsum, &ssum);
-    const int on_edge = mode == TLDR_SUPPORT_EDGE;
+    const int planned_edge = mode == TLDR_SUPPORT_EDGE;
+    if (planned_edge && isnan(v->plan_edge_from_s)) v->plan_edge_from_s = t;
+    if (ssum > 0.0 && isnan(v->edge_first_contact_s)) v->edge_first_contact_s = t;
+    /* A shell that has not met the step yet when the plan starts pivoting is late, not lifted off: until its first
+     * contact with the step it is still on its way, and the ground is what carries it (a shell that meets the edge
+     * and then falls back to the ground is off its planned support). */
+    const int late = planned_edge && isnan(v->edge_first_contact_s);
+    const int on_edge = planned_edge && !late;
     const double sup = on_edge ? ssum : gsum + ssum;
     if (sup <= 0.0 && !a->lifted) {
         a->lifted = 1;
@@ -116,7 +124,8 @@ static void observe_support(tldr_sim *sim, double t, double dt, const double *y)
         if (sim->plan_valid) v->plan_edge_N_min = fmin(v->plan_edge_N_min, sim->plan.support_N);
     } else {
         if (sup < v->ground_N_min) { v->ground_N_min = sup; v->ground_N_min_s = t; }
-        if (sim->plan_valid) v->plan_ground_N_min = fmin(v->plan_ground_N_min, sim->plan.support_N);
+        /* while late, the plan's support force is the edge's, not comparable with the ground's */
+        if (sim->plan_valid && !late) v->plan_ground_N_min = fmin(v->plan_ground_N_min, sim->plan.support_N);
     }
     /* slip of the supporting shell contact where the plan rolls (R) or pivots (E) */
     if (mode == TLDR_SUPPORT_SLIP) { if (a->slipping) close_slip(sim, t); return; }

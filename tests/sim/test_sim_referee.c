@@ -119,6 +119,16 @@ static tldr_status rest_plan(void *ctx, double t, tldr_sim_plan_point *p, tldr_e
     return TLDR_OK;
 }
 
+/* A plan that pivots on the edge from t = 0.1 s. */
+static tldr_status edge_plan(void *ctx, double t, tldr_sim_plan_point *p, tldr_error *err)
+{
+    (void)ctx; (void)err;
+    memset(p, 0, sizeof *p);
+    p->support_N = 42.0;
+    p->support = t >= 0.1 ? TLDR_SUPPORT_EDGE : TLDR_SUPPORT_ROLL;
+    return TLDR_OK;
+}
+
 static tldr_status hold_setpoints(void *ctx, double t, tldr_sim_setpoint *sp, tldr_error *err)
 {
     (void)ctx; (void)t; (void)err;
@@ -202,10 +212,29 @@ static void more_criteria(void)
     if (v) tap_ok(v->verified && v->climbed && v->on_top, "on the top: climbed (x_cm %.3f m, goal %.3f m)", v->x_cm_end_m,
                   v->x_cm_goal_m);
     tldr_sim_free(sim);
+    /* the plan pivots from 0.1 s and a stilt lifts the shell off the top: off its planned support */
+    v = run_task(&step, &task, stilt_setpoints, edge_plan, &sim, "stilt on the top");
+    if (v)
+        tap_ok(!v->verified && strstr(v->verdict, "shell lifts off its planned support") && v->liftoff_count >= 1 &&
+                   v->edge_first_contact_s < v->plan_edge_from_s && fabs(v->plan_edge_from_s - 0.1) < 0.01,
+               "stilt on the top: lift-off from the edge reported (%d interval(s), from %.3f s; on the step from %.3f "
+               "s, the plan from %.3f s)", v->liftoff_count, v->liftoff_count ? v->liftoff[0].t0_s : NAN,
+               v->edge_first_contact_s, v->plan_edge_from_s);
+    tldr_sim_free(sim);
     task.start_free = 0; /* on the ground before the step */
     v = run_task(&step, &task, hold_setpoints, NULL, &sim, "before the step");
     if (v) tap_ok(!v->verified && !v->climbed && strstr(v->verdict, "climb not completed"),
                   "before the step: climb not completed (%s)", v->verdict);
+    tldr_sim_free(sim);
+    /* the plan pivots from 0.1 s while the shell still rests on the ground before the step: it is late (here it
+     * never arrives), which is not a lift-off; the climb verdict says what failed */
+    v = run_task(&step, &task, hold_setpoints, edge_plan, &sim, "late for the edge");
+    if (v)
+        tap_ok(!v->verified && strstr(v->verdict, "climb not completed") && v->liftoff_count == 0 &&
+                   isnan(v->edge_first_contact_s) && fabs(v->plan_edge_from_s - 0.1) < 0.01 && v->ground_N_min > 0.0,
+               "late for the edge: no lift-off while the ground carries the shell (%d lift-offs, ground at least %.1f N, "
+               "pivot planned from %.3f s, on the step: %s; %s)", v->liftoff_count, v->ground_N_min,
+               v->plan_edge_from_s, isnan(v->edge_first_contact_s) ? "never" : "yes", v->verdict);
     tldr_sim_free(sim);
 
     /* after the plan the last setpoints stay in the servos, force feed-forward included, as the firmware player
