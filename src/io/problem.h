@@ -47,6 +47,7 @@ typedef enum tldr_warm_start_kind {
 #define TLDR_MAX_SCHEDULE 32     /* entries in contact.schedule */
 #define TLDR_SCHEDULE_NONE (-1)  /* a schedule entry in which no rod touches the ground (coast) */
 #define TLDR_HOVER_WEIGHT_DEFAULT 0.05 /* limits.hover_weight */
+#define TLDR_TIP_CLEARANCE_DEFAULT_M 4e-3 /* limits.tip_clearance [m] */
 #define TLDR_REST_PRELOAD_MAX_DEFAULT 0.1 /* limits.rest_preload_max, share of M g */
 
 /* export.formats bits (the same values as TLDR_EXPORT_FORMAT_* of src/export/export.h) */
@@ -173,6 +174,8 @@ typedef struct tldr_problem {
         double hover_weight;       /* limits.hover_weight >= 0: weight of the idle-tip term (an extended tip skimming
                                       the ground while pushing little) added to the objective; default
                                       TLDR_HOVER_WEIGHT_DEFAULT */
+        double tip_clearance_m;    /* limits.tip_clearance >= 0: in a leverage-only roll an extended tip stays this
+                                      far off the ground [m]; default TLDR_TIP_CLEARANCE_DEFAULT_M */
         int pivot_land_first;      /* limits.pivot_land_first: in a climb's pivot a rod pushes at a collocation point
                                       only if its tip was down at the point before (no force ramped in while the tip
                                       is in the air); default 0 */

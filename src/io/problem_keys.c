@@ -27,6 +27,7 @@ static const struct {
     {"limits.max_force", "N"},
     {"limits.touchdown_speed", "m/s"},
     {"limits.touchdown_time", "s"},
+    {"limits.tip_clearance", "m"},
     {"horizon", "s"},
     {"export.rate", "Hz"},
     {"export.extension_bound", "m"},

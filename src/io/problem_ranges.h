@@ -39,5 +39,6 @@ static const pv_range range_load_fraction = {0.0, 0.9, NULL};     /* share of th
 static const pv_range range_friction_margin = {0.0, 0.9, NULL};   /* friction, force, speed use <= 1 - margin */
 static const pv_range range_touchdown_speed = {0.0, 10.0, "m/s"};
 static const pv_range range_touchdown_time = {1e-4, 10.0, "s"};
+static const pv_range range_tip_clearance = {0.0, 0.05, "m"};
 
 #endif

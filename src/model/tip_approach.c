@@ -13,7 +13,7 @@
 typedef struct approach_data {
     const tldr_model *inner;
     int K, edge;
-    double r, phase, h, phi0, theta_e, tau, v_touch, hover_force;
+    double r, phase, h, phi0, theta_e, tau, v_touch, hover_force, clearance;
     char names[NOUT * TLDR_CONSISTENT_MAX_RODS][24];
 } approach_data;
 
@@ -35,7 +35,7 @@ static jet jet_mul(const jet *a, const jet *b)
     return o;
 }
 
-/* hover_i = (1 - exp(-l_i / l_s)) exp(-(gap_i / g_c)^2) exp(-lambda_i / hover_force). The gap enters squared so the
+/* hover_i = (1 - exp(-l_i / l_s)) exp(-(gap_i / g_h)^2) exp(-lambda_i / hover_force). The gap enters squared so the
  * output stays below 1 at the infeasible iterates where gap_i < 0; l_i and lambda_i are >= 0 by their bounds. */
 static jet hover(const approach_data *d, const double *x, const double *u, int i, const jet *gap)
 {
@@ -44,7 +44,7 @@ static jet hover(const approach_data *d, const double *x, const double *u, int i
     a.v = 1.0 - e;
     a.g[2] = e / TLDR_TIP_CLEAR_LENGTH_M;
     a.H[2][2] = -e / (TLDR_TIP_CLEAR_LENGTH_M * TLDR_TIP_CLEAR_LENGTH_M);
-    const double gc2 = TLDR_TIP_CLEARANCE_M * TLDR_TIP_CLEARANCE_M;
+    const double gc2 = TLDR_HOVER_GAP_M * TLDR_HOVER_GAP_M;
     b.v = exp(-gap->v * gap->v / gc2);
     for (int p = 0; p < NV; p++) {
         const double qp = 2.0 * gap->v * gap->g[p] / gc2;
@@ -105,9 +105,9 @@ static jet output(const approach_data *d, const double *x, const double *u, int 
     if (k == 3) return hover(d, x, u, i, &gap);
     if (k == 2) { /* clear_i = gap_i - g_c (1 - exp(-l_i / l_s)) */
         const double e = exp(-x[tldr_consistent_ix_l(d->K, i)] / TLDR_TIP_CLEAR_LENGTH_M);
-        gap.v -= TLDR_TIP_CLEARANCE_M * (1 - e);
-        gap.g[2] -= TLDR_TIP_CLEARANCE_M * e / TLDR_TIP_CLEAR_LENGTH_M;
-        gap.H[2][2] += TLDR_TIP_CLEARANCE_M * e / (TLDR_TIP_CLEAR_LENGTH_M * TLDR_TIP_CLEAR_LENGTH_M);
+        gap.v -= d->clearance * (1 - e);
+        gap.g[2] -= d->clearance * e / TLDR_TIP_CLEAR_LENGTH_M;
+        gap.H[2][2] += d->clearance * e / (TLDR_TIP_CLEAR_LENGTH_M * TLDR_TIP_CLEAR_LENGTH_M);
         return gap;
     }
     jet o = rate;
@@ -231,21 +231,22 @@ static const tldr_model_ops approach_ops = {
 
 tldr_status tldr_tip_approach_create(tldr_model *out, const tldr_model *inner, const tldr_consistent_params *p,
                                      tldr_support_mode mode, double tau_land_s, double v_touch_mps,
-                                     double hover_force_N, tldr_error *err)
+                                     double hover_force_N, double clearance_m, tldr_error *err)
 {
     memset(out, 0, sizeof *out);
     if (mode != TLDR_SUPPORT_ROLL && mode != TLDR_SUPPORT_EDGE)
         return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: mode must be R or E (got %d)", (int)mode);
-    if (!(tau_land_s > 0) || !(v_touch_mps >= 0) || !(hover_force_N > 0))
-        return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: tau_land must be > 0 s, v_touch >= 0 m/s and "
-                              "hover_force > 0 N (got %g s, %g m/s, %g N)", tau_land_s, v_touch_mps, hover_force_N);
+    if (!(tau_land_s > 0) || !(v_touch_mps >= 0) || !(hover_force_N > 0) || !(clearance_m >= 0))
+        return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: tau_land must be > 0 s, v_touch >= 0 m/s, "
+                              "hover_force > 0 N and clearance >= 0 m (got %g s, %g m/s, %g N, %g m)", tau_land_s,
+                              v_touch_mps, hover_force_N, clearance_m);
     if (p->K < 1 || p->K > TLDR_CONSISTENT_MAX_RODS || inner->nx < 2 + 2 * p->K || inner->nu < 2 * p->K)
         return tldr_error_set(err, TLDR_ERR_INVALID, "tip approach: %d rods do not fit a model with %d states and "
                               "%d controls", p->K, inner->nx, inner->nu);
     approach_data *d = calloc(1, sizeof *d);
     if (!d) return tldr_error_set(err, TLDR_ERR_NOMEM, "tip approach: out of memory");
     *d = (approach_data){inner, p->K, mode == TLDR_SUPPORT_EDGE, p->r, p->phase, p->h, tldr_consistent_edge_phi0(p),
-                         tldr_consistent_edge_theta(p), tau_land_s, v_touch_mps, hover_force_N, {{0}}};
+                         tldr_consistent_edge_theta(p), tau_land_s, v_touch_mps, hover_force_N, clearance_m, {{0}}};
     for (int i = 0; i < p->K; i++) {
         snprintf(d->names[i], sizeof d->names[i], "vn_%d", i);
         snprintf(d->names[p->K + i], sizeof d->names[p->K + i], "land_%d", i);

@@ -111,7 +111,8 @@ tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr
     }
     /* an idle tip pushes less than a small share of the weight (the hover output, penalised by the objective) */
     st = tldr_tip_approach_create(&made, *top, cp, mode, p->limits.touchdown_time_s, p->limits.touchdown_speed_mps,
-                                  TLDR_HOVER_FORCE_SHARE * (cp->g > 0 ? cp->M * cp->g : cp->F_max), err);
+                                  TLDR_HOVER_FORCE_SHARE * (cp->g > 0 ? cp->M * cp->g : cp->F_max),
+                                  p->limits.tip_clearance_m, err);
     if (st != TLDR_OK) return st;
     if (!(*top = tldr_task_keep(t, &made, err))) return err ? err->code : TLDR_ERR_INVALID;
     return push_room(t, cp, top, err);

@@ -52,7 +52,7 @@ int main(int argc, char **argv)
         {"roll", 20, 20},            /* touchdown_time 0.35 s; with 0.3 s 19 and 19 */
         {"climb-scheduled", 19, 19}, /* speed_margin 0.3; with 0.1 10 and 13 */
         {"obstacle", 20, 17},        /* at 20 %: a slip on the top beyond the 10 % friction margin */
-        {"leverage", 15, 15},        /* open loop: beyond 4 % of mass error it ends 0.02-0.03 rad short */
+        {"leverage", 20, 20},        /* tip_clearance 4 mm; with 2 mm 15 and 15 */
     };
     for (size_t k = 0; k < sizeof rows / sizeof rows[0]; k++) {
         const double fr[2] = {0.1, 0.2};

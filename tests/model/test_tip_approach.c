@@ -34,7 +34,7 @@ int main(void)
     p.phase = 0.3;
     p.h = 0.06;
     p.x_e = 0.5;
-    const double tau = 0.05, vt = 0.01, Fh = 2.0;
+    const double tau = 0.05, vt = 0.01, Fh = 2.0, gc = 3e-3; /* gc: clearance, unlike the hover gap */
     unsigned long long s = 7;
     for (int mode = 0; mode < 2; mode++) {
         const tldr_support_mode sm = mode ? TLDR_SUPPORT_EDGE : TLDR_SUPPORT_ROLL;
@@ -42,7 +42,7 @@ int main(void)
         tldr_model inner, m;
         tldr_error err = {0};
         if (tldr_consistent_implicit_create(&inner, &p, sm, &err) != TLDR_OK ||
-            tldr_tip_approach_create(&m, &inner, &p, sm, tau, vt, Fh, &err) != TLDR_OK) {
+            tldr_tip_approach_create(&m, &inner, &p, sm, tau, vt, Fh, gc, &err) != TLDR_OK) {
             tap_ok(0, "mode %s: create (%s)", name, err.msg);
             continue;
         }
@@ -84,8 +84,8 @@ int main(void)
                 worst_land = fmax(worst_land, fabs(land - (vn + vt + tip_height(&p, mode, x, i) / tau)));
                 const double l = x[tldr_consistent_ix_l(p.K, i)], clear = y[m.nx + inner.nc + 2 * p.K + i];
                 worst_clear = fmax(worst_clear, fabs(clear - (tip_height(&p, mode, x, i) -
-                                                              TLDR_TIP_CLEARANCE_M * (1 - exp(-l / TLDR_TIP_CLEAR_LENGTH_M)))));
-                const double g = tip_height(&p, mode, x, i) / TLDR_TIP_CLEARANCE_M, lam = u[tldr_consistent_iu_lambda(p.K, i)];
+                                                              gc * (1 - exp(-l / TLDR_TIP_CLEAR_LENGTH_M)))));
+                const double g = tip_height(&p, mode, x, i) / TLDR_HOVER_GAP_M, lam = u[tldr_consistent_iu_lambda(p.K, i)];
                 const double hv = y[m.nx + inner.nc + 3 * p.K + i];
                 worst_hover = fmax(worst_hover, fabs(hv - (1 - exp(-l / TLDR_TIP_CLEAR_LENGTH_M)) * exp(-g * g) * exp(-lam / Fh)));
                 hover_max = fmax(hover_max, hv);
@@ -97,7 +97,7 @@ int main(void)
         tap_ok(worst_vn < 1e-8, "mode %s: vn_i is d gap_i/dt of the geometry (worst %.1e m/s)", name, worst_vn);
         tap_ok(worst_land < 1e-12, "mode %s: land_i = vn_i + v_touch + gap_i / tau (worst %.1e m/s)", name, worst_land);
         tap_ok(worst_hover < 1e-14 && hover_max > 0.05,
-               "mode %s: hover_i = (1 - exp(-l_i / l_s)) exp(-(gap_i / g_c)^2) exp(-lambda_i / F_h) (worst %.1e, "
+               "mode %s: hover_i = (1 - exp(-l_i / l_s)) exp(-(gap_i / g_h)^2) exp(-lambda_i / F_h) (worst %.1e, "
                "largest %.2f)", name, worst_hover, hover_max);
         tap_ok(worst_clear < 1e-14, "mode %s: clear_i = gap_i - g_c (1 - exp(-l_i / l_s)) (worst %.1e m)", name,
                worst_clear);
@@ -108,8 +108,10 @@ int main(void)
     tldr_model bad, inner;
     tldr_error err = {0};
     tldr_consistent_implicit_create(&inner, &p, TLDR_SUPPORT_ROLL, &err);
-    tap_ok(tldr_tip_approach_create(&bad, &inner, &p, TLDR_SUPPORT_ROLL, 0.0, vt, Fh, &err) == TLDR_ERR_INVALID,
+    tap_ok(tldr_tip_approach_create(&bad, &inner, &p, TLDR_SUPPORT_ROLL, 0.0, vt, Fh, gc, &err) == TLDR_ERR_INVALID,
            "tau_land 0 refused: %s", err.msg);
+    tap_ok(tldr_tip_approach_create(&bad, &inner, &p, TLDR_SUPPORT_ROLL, tau, vt, Fh, -1e-3, &err) == TLDR_ERR_INVALID,
+           "a negative clearance refused: %s", err.msg);
     tldr_model_destroy(&inner);
     return tap_done();
 }
