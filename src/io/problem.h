@@ -48,6 +48,7 @@ typedef enum tldr_warm_start_kind {
 #define TLDR_SCHEDULE_NONE (-1)  /* a schedule entry in which no rod touches the ground (coast) */
 #define TLDR_HOVER_WEIGHT_DEFAULT 0.05 /* limits.hover_weight */
 #define TLDR_TIP_CLEARANCE_DEFAULT_M 4e-3 /* limits.tip_clearance [m] */
+#define TLDR_PIVOT_PUSH_START_DEFAULT 0.5 /* limits.pivot_push_start, share of M g */
 #define TLDR_REST_PRELOAD_MAX_DEFAULT 0.1 /* limits.rest_preload_max, share of M g */
 
 /* export.formats bits (the same values as TLDR_EXPORT_FORMAT_* of src/export/export.h) */
@@ -176,6 +177,9 @@ typedef struct tldr_problem {
                                       TLDR_HOVER_WEIGHT_DEFAULT */
         double tip_clearance_m;    /* limits.tip_clearance >= 0: in a leverage-only roll an extended tip stays this
                                       far off the ground [m]; default TLDR_TIP_CLEARANCE_DEFAULT_M */
+        double pivot_push_start;   /* limits.pivot_push_start >= 0: in a scheduled climb's pivot a push that begins at a
+                                      phase boundary starts with at most this share of M g; default
+                                      TLDR_PIVOT_PUSH_START_DEFAULT */
         int pivot_land_first;      /* limits.pivot_land_first: in a climb's pivot a rod pushes at a collocation point
                                       only if its tip was down at the point before (no force ramped in while the tip
                                       is in the air); default 0 */

@@ -74,6 +74,7 @@ void tldr_problem_defaults(tldr_problem *p)
     p->limits.touchdown_speed_mps = 0.02;
     p->limits.touchdown_time_s = 0.1;
     p->limits.tip_clearance_m = TLDR_TIP_CLEARANCE_DEFAULT_M;
+    p->limits.pivot_push_start = TLDR_PIVOT_PUSH_START_DEFAULT;
     p->limits.force_margin = 0.1;
     p->limits.speed_margin = 0.1;
     p->limits.rest_preload = 0.05;
@@ -260,7 +261,7 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
     static const char *const keys[] = {"max_force", "min_shell_force", "min_edge_force", "friction_margin",
                                        "touchdown_speed", "touchdown_time", "force_margin", "speed_margin",
                                        "rest_preload", "hover_weight", "pivot_land_first", "rest_preload_max",
-                                       "tip_clearance"};
+                                       "tip_clearance", "pivot_push_start"};
     const yt_node *seen[PV_MAX_KEYS] = {0};
     const yt_node *preload_max = NULL;
     char path[PV_PATH_LEN];
@@ -288,7 +289,8 @@ static tldr_status load_limits(const pv_ctx *c, const yt_node *key, const yt_nod
             TRY(pv_ranged(c, kn, v, path, &range_load_fraction, &p->limits.rest_preload_max));
             preload_max = v;
             break;
-        default: TRY(pv_ranged(c, kn, v, path, &range_tip_clearance, &p->limits.tip_clearance_m)); break;
+        case 12: TRY(pv_ranged(c, kn, v, path, &range_tip_clearance, &p->limits.tip_clearance_m)); break;
+        default: TRY(pv_ranged(c, kn, v, path, &range_push_start, &p->limits.pivot_push_start)); break;
         }
         if (k > 0) p->limits.margin_loc = loc_of(kn);
     }
@@ -602,7 +604,7 @@ static tldr_status load_root(const pv_ctx *c, const yt_node *root, int doc_line,
             return pv_fail(c, p->limits.margin_loc.line, p->limits.margin_loc.col,
                            "limits' margins (min_shell_force, min_edge_force, friction_margin, touchdown_speed, "
                            "touchdown_time, force_margin, speed_margin, rest_preload, rest_preload_max, hover_weight, "
-                           "tip_clearance, pivot_land_first) are "
+                           "tip_clearance, pivot_push_start, pivot_land_first) are "
                            "for rod models; the "
                            "ideal pusher has only "
                            "limits.max_force");

@@ -193,6 +193,8 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
         number_entry(out, 2, 0, "rest_preload_max", p->limits.rest_preload_max, "at most, the side with the longer lever");
         number_entry(out, 2, 0, "hover_weight", p->limits.hover_weight, "weight of the idle-tip term");
         number_entry(out, 2, 0, "tip_clearance", p->limits.tip_clearance_m, "m, leverage-only: extended tips off the ground");
+        number_entry(out, 2, 0, "pivot_push_start", p->limits.pivot_push_start,
+                     "share of M g, scheduled climbs: a pivot push starts with at most this");
         entry(out, 2, 0, "pivot_land_first", p->limits.pivot_land_first ? "true" : "false",
               "climbs: a rod pushes in the pivot only once its tip is down");
     }

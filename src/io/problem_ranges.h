@@ -40,5 +40,6 @@ static const pv_range range_friction_margin = {0.0, 0.9, NULL};   /* friction, f
 static const pv_range range_touchdown_speed = {0.0, 10.0, "m/s"};
 static const pv_range range_touchdown_time = {1e-4, 10.0, "s"};
 static const pv_range range_tip_clearance = {0.0, 0.05, "m"};
+static const pv_range range_push_start = {0.0, 10.0, NULL}; /* share of M g; 10 = the force bound, no cap */
 
 #endif

@@ -16,6 +16,8 @@ static tldr_status copy_phase(tldr_ocp *dst, const tldr_phase *a, tldr_error *er
     copy_values(b->x0_lo, a->x0_lo, nx); copy_values(b->x0_hi, a->x0_hi, nx);
     copy_values(b->xf_lo, a->xf_lo, nx); copy_values(b->xf_hi, a->xf_hi, nx);
     copy_values(b->u_lo, a->u_lo, nu); copy_values(b->u_hi, a->u_hi, nu);
+    copy_values(b->u0_lo, a->u0_lo, nu); copy_values(b->u0_hi, a->u0_hi, nu);
+    copy_values(b->uf_lo, a->uf_lo, nu); copy_values(b->uf_hi, a->uf_hi, nu);
     copy_values(b->c_lo, a->c_lo, nc); copy_values(b->c_hi, a->c_hi, nc);
     copy_values(b->cf_lo, a->cf_lo, nc); copy_values(b->cf_hi, a->cf_hi, nc);
     copy_values(b->lag_lin, a->lag_lin, ny); copy_values(b->lag_quad, a->lag_quad, ny);

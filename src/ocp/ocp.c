@@ -78,8 +78,8 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     tldr_phase *ph = &o->phases[o->nphases];
     memset(ph, 0, sizeof *ph);
     const int nx = model->nx, nu = model->nu, nc = model->nc, ny = nx + nu + nc;
-    /* one block: 10 bound arrays (x: 6 of nx, u: 2 of nu, c: 4 of nc), lag 2*ny, scales, guesses */
-    size_t total = (size_t)6 * nx + 2 * (size_t)nu + 4 * (size_t)nc + 2 * (size_t)ny + (size_t)(nx + nu + nc) +
+    /* one block: 14 bound arrays (x: 6 of nx, u: 6 of nu, c: 4 of nc), lag 2*ny, scales, guesses */
+    size_t total = (size_t)6 * nx + 6 * (size_t)nu + 4 * (size_t)nc + 2 * (size_t)ny + (size_t)(nx + nu + nc) +
                    2 * (size_t)nx + 2 * (size_t)nu + 1;
     double *b = malloc(sizeof *b * total);
     if (!b) return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: out of memory");
@@ -87,7 +87,8 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
 #define TAKE(ptr, k) (ptr = q, q += (k))
     TAKE(ph->x_lo, nx); TAKE(ph->x_hi, nx); TAKE(ph->x0_lo, nx); TAKE(ph->x0_hi, nx);
     TAKE(ph->xf_lo, nx); TAKE(ph->xf_hi, nx);
-    TAKE(ph->u_lo, nu); TAKE(ph->u_hi, nu);
+    TAKE(ph->u_lo, nu); TAKE(ph->u_hi, nu); TAKE(ph->u0_lo, nu); TAKE(ph->u0_hi, nu);
+    TAKE(ph->uf_lo, nu); TAKE(ph->uf_hi, nu);
     TAKE(ph->c_lo, nc); TAKE(ph->c_hi, nc); TAKE(ph->cf_lo, nc); TAKE(ph->cf_hi, nc);
     TAKE(ph->lag_lin, ny); TAKE(ph->lag_quad, ny);
     TAKE(ph->x_scale, nx); TAKE(ph->u_scale, nu); TAKE(ph->c_scale, nc);
@@ -100,7 +101,9 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
         ph->x_guess0[i] = ph->x_guessf[i] = NAN;
     }
     for (int i = 0; i < nu; i++) {
-        ph->u_lo[i] = -INFINITY; ph->u_hi[i] = INFINITY; ph->u_scale[i] = 0; ph->u_guess[i] = NAN;
+        ph->u_lo[i] = ph->u0_lo[i] = ph->uf_lo[i] = -INFINITY;
+        ph->u_hi[i] = ph->u0_hi[i] = ph->uf_hi[i] = INFINITY;
+        ph->u_scale[i] = 0; ph->u_guess[i] = NAN;
         ph->rate_quad[i] = 0;
     }
     for (int i = 0; i < nc; i++) {
@@ -438,6 +441,13 @@ static tldr_status validate_phase(const tldr_phase *ph, int p, tldr_error *err)
         else if (!(ph->u_lo[i] <= ph->u_hi[i]))
             return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: control '%s' bounds [%g, %g] are empty", p,
                                   m->ops->var_info(m, TLDR_VAR_CONTROL, i).name, ph->u_lo[i], ph->u_hi[i]);
+        else if (!(fmax(ph->u_lo[i], ph->u0_lo[i]) <= fmin(ph->u_hi[i], ph->u0_hi[i])) ||
+                 !(fmax(ph->u_lo[i], ph->uf_lo[i]) <= fmin(ph->u_hi[i], ph->uf_hi[i])))
+            return tldr_error_set(err, TLDR_ERR_INVALID,
+                                  "ocp: phase %d: first-point bounds [%g, %g] or last-point bounds [%g, %g] of control "
+                                  "'%s' lie outside its bounds [%g, %g]", p, ph->u0_lo[i], ph->u0_hi[i], ph->uf_lo[i],
+                                  ph->uf_hi[i], m->ops->var_info(m, TLDR_VAR_CONTROL, i).name, ph->u_lo[i],
+                                  ph->u_hi[i]);
     for (int i = 0; i < ph->nc; i++)
         if (!(ph->c_lo[i] <= ph->c_hi[i]) || !(ph->cf_lo[i] <= ph->cf_hi[i]))
             return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: output '%s' bounds are empty", p,
@@ -534,7 +544,12 @@ void tldr_ocp_refresh_bounds(tldr_ocp *o)
             for (int i = 0; i < nu; i++) {
                 lo[nx + i] = ph->u_lo[i];
                 hi[nx + i] = ph->u_hi[i];
-                double b[2] = {ph->u_lo[i], ph->u_hi[i]};
+                if (q == 0) { lo[nx + i] = fmax(lo[nx + i], ph->u0_lo[i]); hi[nx + i] = fmin(hi[nx + i], ph->u0_hi[i]); }
+                if (q == L->npoints - 1) {
+                    lo[nx + i] = fmax(lo[nx + i], ph->uf_lo[i]);
+                    hi[nx + i] = fmin(hi[nx + i], ph->uf_hi[i]);
+                }
+                double b[2] = {ph->u_lo[i], ph->u_hi[i]}; /* the path bounds set the scale */
                 sc[nx + i] = auto_scale(ph->u_scale[i], b, 2);
             }
         }

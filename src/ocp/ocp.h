@@ -8,6 +8,7 @@
  *   L_p(y)   = sum_j lag_lin[j] y_j + lag_quad[j] y_j^2,      y = (x, u, c(x, u))   (states, controls, outputs)
  *   subject to dx/dt = f(x, u); x_lo <= x <= x_hi, u_lo <= u <= u_hi, c_lo <= c <= c_hi at every collocation point;
  *              x0_lo <= x(start) <= x0_hi, xf_lo <= x(end) <= xf_hi, cf_lo <= c(end) <= cf_hi;
+ *              u0_lo <= u(start) <= u0_hi, uf_lo <= u(end) <= uf_hi;
  *              links: x_{p+1}(start)[to] = x_p(end)[from]  (continuity of chosen states between phases).
  *
  * Transcriptions: trapezoidal (points = nodes) and Hermite–Simpson in separated form (points = nodes and interval
@@ -46,6 +47,7 @@ typedef struct tldr_phase {
     double mayer_duration;               /* objective weight on T_p */
     double *x_lo, *x_hi, *u_lo, *u_hi, *c_lo, *c_hi;
     double *x0_lo, *x0_hi, *xf_lo, *xf_hi, *cf_lo, *cf_hi;
+    double *u0_lo, *u0_hi, *uf_lo, *uf_hi; /* controls at the phase's first / last point, within u_lo, u_hi */
     double *lag_lin, *lag_quad;            /* nx + nu + nc, over y = (x, u, c) */
     /* nu: control-rate penalty  sum_j rate_quad[j] sum_q (u_{q+1,j} - u_{q,j})^2 / (s_{q+1} - s_q)  over
      * consecutive points q (s = the point's fraction of the phase): the integral of (du_j/ds)^2 ds, a smoothness

@@ -133,6 +133,7 @@ static tldr_status add_entry(tldr_task *t, const tldr_problem *p, const tldr_con
     t->nrelaxed = 0; /* no complementarity in a scheduled phase: nothing to relax */
     /* on the edge a planted tip may slide either way; the direction matters only for tip friction */
     tldr_rod_schedule_bounds(cp, ph, m, pusher, roll || cp->mu_t != 0);
+    if (!roll && j > 0) tldr_climb_pivot_push_start(p, cp, ph, pusher);
     if (roll) {
         tldr_rod_step_guard_bounds(cp, ph, m);
         tldr_rod_sphere_support(p, cp, ph, m);

@@ -76,6 +76,13 @@ void tldr_climb_end_front_rods_flush(const tldr_consistent_params *cp, double th
             ph->xf_hi[tldr_consistent_ix_l(cp->K, i)] = TLDR_CLIMB_END_FLUSH_M;
 }
 
+void tldr_climb_pivot_push_start(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph, int pusher)
+{
+    if (pusher < 0 || pusher >= cp->K) return;
+    const int il = tldr_consistent_iu_lambda(cp->K, pusher);
+    ph->u0_hi[il] = fmax(ph->u_lo[il], p->limits.pivot_push_start * cp->M * cp->g);
+}
+
 /* The end of a climb held as the sphere rolls on over the top (tldr_climb_end_front_rods_flush says why): the rod
  * ahead of the contact and below the centre that ends farthest out, and how much farther the sphere rolls before
  * its tip meets the top (|zeta| - acos(r / (r + l)); 0 if it is already down). Warns above 1.1 times the flush

@@ -39,6 +39,15 @@ tldr_status tldr_climb_edge_support(const tldr_problem *p, const tldr_consistent
 #define TLDR_CLIMB_END_FLUSH_M 1e-3
 void tldr_climb_end_front_rods_flush(const tldr_consistent_params *cp, double theta_end_rad, tldr_phase *ph);
 
+/* A scheduled pivot phase whose pusher (a rod, or TLDR_SCHEDULE_NONE: nothing to do) takes over from the phase
+ * before starts with lambda <= limits.pivot_push_start M g at the phase's first point, so its force rises over the
+ * first interval instead of stepping from 0 (or from the previous pusher's) at the switch. The step is a step of the
+ * edge's load: on problems/climb-scheduled.yaml, uncapped, rod 9 took over at 1.976 s with 32.7 N at once, the edge
+ * force fell from 36.7 to 7.6 N in the plan and to 3.5 N in the replay, and robots 4-5 % light left the edge for
+ * 21-34 ms. A pusher's tip is on the ground throughout its phase, so the force cannot start at 0: the gravity-only
+ * pivot then needs more rod acceleration than max_accel gives (0.1 M g: locally infeasible). */
+void tldr_climb_pivot_push_start(const tldr_problem *p, const tldr_consistent_params *cp, tldr_phase *ph, int pusher);
+
 /* Links pivot phase `phase` to the roll phase before it: continuity with task.arrive_at_rest, else the edge impact
  * (angular momentum about the edge conserved, model/consistent_impact.h). */
 tldr_status tldr_climb_link_edge(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp, int phase,

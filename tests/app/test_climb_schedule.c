@@ -146,11 +146,16 @@ static void check_solve(const tldr_problem *p)
     const tldr_consistent_params *cp = &t->rods;
     const int K = cp->K;
     const double Mg = cp->M * cp->g;
-    double lam_other = 0.0, gap_pusher = 0.0, lam_pusher = 0.0, rn_min = INFINITY;
+    double lam_other = 0.0, gap_pusher = 0.0, lam_pusher = 0.0, rn_min = INFINITY, start_max = 0.0;
+    int starts = 0;
     for (int j = 0; j < s->nphases; j++) {
         const tldr_phase_solution *ps = &s->phases[j];
         const tldr_model *m = tldr_task_phase_model(t, j);
         const int pusher = t->schedule[j], rn = out(m, "R_n");
+        if (j > 0 && pusher >= 0 && t->phase[j].support == TLDR_SUPPORT_EDGE) { /* a push taking over in the pivot */
+            start_max = fmax(start_max, ps->u[tldr_consistent_iu_lambda(K, pusher)]);
+            starts++;
+        }
         for (int q = 0; q < ps->npoints; q++) {
             const double *u = ps->u + (size_t)q * ps->nu, *c = ps->c + (size_t)q * ps->nc;
             for (int i = 0; i < K; i++) {
@@ -171,6 +176,11 @@ static void check_solve(const tldr_problem *p)
     tap_ok(gap_pusher <= 1e-7, "the scheduled rod's tip stays on the ground in its phase (worst gap %.2e m)",
            gap_pusher);
     tap_ok(lam_pusher > 0.1 * Mg, "the scheduled rods push (peak %.2f N)", lam_pusher);
+    /* the cap binds (uncapped, rod 9 started with 32.7 N = 0.81 M g) */
+    const double cap = p->limits.pivot_push_start * Mg;
+    tap_ok(starts >= 1 && start_max <= cap + 1e-6 * Mg && start_max >= cap - 1e-3 * Mg,
+           "a push taking over in the pivot starts at limits.pivot_push_start M g at most, and the cap binds (%d such "
+           "starts, the largest %.3f N, cap %.3f N)", starts, start_max, cap);
     tap_ok(rn_min >= t->rods.M * t->rods.g * p->limits.min_edge_force - 1e-6 * Mg,
            "the edge carries at least limits.min_edge_force of the weight (min R_n %.4g N)", rn_min);
     const int last = s->nphases - 1;
@@ -182,8 +192,9 @@ static void check_solve(const tldr_problem *p)
            "ends on the top (phi = %.2e rad) with the centre of mass beyond the edge (x_cm - x_e = %.3g m)", phi_end,
            xcm - cp->x_e);
     check_end_front_rods(&rep);
-    /* measured: 3.50795514 s in 125 iterations (the contact-implicit obstacle.yaml: 3.68868581 s) */
-    tap_ok(fabs(s->objective - 3.50795514) < 1e-5 * 3.50795514, "objective %.9f s (measured 3.50795514 s)",
+    /* measured: 3.57264569 s in 125 iterations (3.50795514 s without the push-start cap; the contact-implicit
+     * obstacle.yaml: 3.68868581 s) */
+    tap_ok(fabs(s->objective - 3.57264569) < 1e-5 * 3.57264569, "objective %.9f s (measured 3.57264569 s)",
            s->objective);
     solved_free(&rep);
 

@@ -50,7 +50,7 @@ int main(int argc, char **argv)
     }
     const floor_row rows[] = {
         {"roll", 20, 20},            /* touchdown_time 0.35 s; with 0.3 s 19 and 19 */
-        {"climb-scheduled", 19, 19}, /* speed_margin 0.3; with 0.1 10 and 13 */
+        {"climb-scheduled", 20, 20}, /* pivot_push_start 0.5; without it 19 and 19, with speed_margin 0.1 10, 13 */
         {"obstacle", 20, 17},        /* at 20 %: a slip on the top beyond the 10 % friction margin */
         {"leverage", 20, 20},        /* tip_clearance 4 mm; with 2 mm 15 and 15 */
     };

@@ -23,6 +23,18 @@ tldr_status prob_block_move(tldr_ocp *o, int N, void *ctx, tldr_error *err)
     return TLDR_OK;
 }
 
+/* The block move with its control pinned to 0 at the first and the last point (u0 and uf bounds): the path
+ * bounds elsewhere stay open, so only those two points move. */
+tldr_status prob_block_move_pinned(tldr_ocp *o, int N, void *ctx, tldr_error *err)
+{
+    tldr_status st = prob_block_move(o, N, ctx, err);
+    if (st != TLDR_OK) return st;
+    tldr_phase *ph = tldr_ocp_phase(o, 0);
+    ph->u0_lo[0] = ph->u0_hi[0] = 0.0;
+    ph->uf_lo[0] = ph->uf_hi[0] = 0.0;
+    return TLDR_OK;
+}
+
 /* Bryson–Denham (Bryson & Ho, sec. 3.11), l <= 1/6: the state constraint p <= l is active on [3l, 1 - 3l].
  * On [0, 3l]: a = -(2/(3l))(1 - t/(3l)), v = (1 - t/(3l))^2, p = l (1 - (1 - t/(3l))^3), mirrored on [1 - 3l, 1],
  * a = 0 on the arc. J = 1/2 * 2 * int_0^{3l} a^2 dt = (4 / (9 l^2)) * l = 4 / (9 l). The control has corners at

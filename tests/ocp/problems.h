@@ -12,6 +12,7 @@ tldr_status prob_block_move(tldr_ocp *o, int N, void *ctx, tldr_error *err);
 
 /* The block move plus an objective on, a path bound on and a final bound on the nonlinear output a v
  * (see problems.c): no closed-form optimum; exercises the output rows' derivatives.  ctx: toy_double_integrator. */
+tldr_status prob_block_move_pinned(tldr_ocp *o, int N, void *ctx, tldr_error *err);
 tldr_status prob_block_move_power(tldr_ocp *o, int N, void *ctx, tldr_error *err);
 
 /* Bryson–Denham: as the block move but x(0) = (0, 1), x(1) = (0, -1), p <= l = 1/9, min 1/2 int a^2:

@@ -64,6 +64,24 @@ int main(void)
         tap_diag("block move + power %s: |J(2N) - J(N)| = %.3e, %.3e, %.3e", name, d1, d2, d3);
         tap_ok(s.all_ok && d2 < d1 && d3 < d2, "block move + power %s: converged at every N, self-convergent", name);
     }
+    /* First- and last-point control bounds (u0, uf) hold at those points only: the pinned move has a = 0 there, its
+     * other points free, and costs more than the free one. */
+    for (int t = 0; t < 2; t++) {
+        const tldr_transcription tr = (tldr_transcription)t;
+        harness_run free_run, pinned;
+        harness_solve(prob_block_move, &m, tr, 20, 0, &free_run);
+        harness_solve(prob_block_move_pinned, &m, tr, 20, 1, &pinned);
+        if (tap_ok(free_run.ok && pinned.ok && pinned.deriv_errors == 0, "pinned block move %s N=20: converged",
+                   harness_tr_name(tr))) {
+            const tldr_phase_solution *ps = &pinned.sol.phases[0];
+            const double a0 = ps->u[0], af = ps->u[ps->npoints - 1], a1 = ps->u[1];
+            tap_ok(fabs(a0) < 1e-8 && fabs(af) < 1e-8 && fabs(a1) > 1.0 && pinned.objective > free_run.objective,
+                   "pinned block move %s: a = %.1e and %.1e at the ends, %.3f at the second point; J = %.4f > %.4f",
+                   harness_tr_name(tr), a0, af, a1, pinned.objective, free_run.objective);
+        }
+        harness_run_free(&free_run);
+        harness_run_free(&pinned);
+    }
     /* The derivative test is not vacuous: a 10 % error in the output Hessian must be reported. */
     tldr_model bad;
     if (toy_double_integrator_bad_hessian(&bad, 1.1, &err) == TLDR_OK) {
