@@ -301,6 +301,16 @@ static void check_defaults_and_names(void)
     st = tldr_problem_parse_string(text, "text", &p, &err);
     tap_ok(st == TLDR_OK && p.limits.rest_preload_max == 0.2, "rest_preload_max equal to the floor is accepted (%s)",
            err.msg);
+
+    /* the leverage clearance and the pivot's push-start cap: defaults, and given values */
+    st = tldr_problem_parse_string(rods, "text", &p, &err);
+    tap_ok(st == TLDR_OK && p.limits.tip_clearance_m == 0.004 && p.limits.pivot_push_start == 0.5,
+           "tip_clearance 0.004 m and pivot_push_start 0.5 by default (%g, %g)", p.limits.tip_clearance_m,
+           p.limits.pivot_push_start);
+    snprintf(text, sizeof text, "%slimits: {tip_clearance: 0.002, pivot_push_start: 10}\n", rods);
+    st = tldr_problem_parse_string(text, "text", &p, &err);
+    tap_ok(st == TLDR_OK && p.limits.tip_clearance_m == 0.002 && p.limits.pivot_push_start == 10.0,
+           "tip_clearance 0.002 and pivot_push_start 10 (no cap) load (%s)", err.msg);
 }
 
 int main(int argc, char **argv)
