@@ -237,6 +237,12 @@ typedef struct tldr_ocp_violation {
  * relaxed bounds at their current values). */
 tldr_status tldr_ocp_check_between(tldr_ocp *ocp, const tldr_solution *sol, int samples, double *per_interval,
                                    tldr_ocp_violation *worst, tldr_error *err);
+/* As tldr_ocp_check_between, and each violated quantity's worst sample into each[0 .. *count), worst first: one
+ * entry per state, control or path output and side (by its description `what`: a quantity named alike in several
+ * phases is one entry, where it is worst), at most cap entries (the cap worst). */
+tldr_status tldr_ocp_check_between_each(tldr_ocp *ocp, const tldr_solution *sol, int samples, double *per_interval,
+                                        tldr_ocp_violation *worst, tldr_ocp_violation *each, int cap, int *count,
+                                        tldr_error *err);
 
 /* The n worst-violated constraints at NLP point x (n values, e.g. a failed solve's last iterate), each relative to
  * its NLP scale: variable bounds and boundary conditions, the dynamics (defects), path outputs, final outputs,

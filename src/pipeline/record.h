@@ -7,6 +7,7 @@
 #include "task/task.h"
 
 #define TLDR_MAX_REFINE 20
+#define TLDR_BETWEEN_EACH_MAX 12 /* violated quantities the record keeps (the worst) */
 
 /* Mesh refinement: one entry per mesh solved, [0] the first. */
 typedef struct tldr_refine_record {
@@ -16,6 +17,8 @@ typedef struct tldr_refine_record {
     int iterations[TLDR_MAX_REFINE + 1];    /* Ipopt iterations of that solve ([0]: the homotopy's total) */
     double objective[TLDR_MAX_REFINE + 1];
     tldr_ocp_violation final;               /* where the last mesh is worst between points */
+    tldr_ocp_violation each[TLDR_BETWEEN_EACH_MAX]; /* the last mesh's violated quantities, worst first */
+    int neach;
 } tldr_refine_record;
 
 /* What the warm start did (a task with a warm_start task). */

@@ -44,15 +44,17 @@ static tldr_status split_meshes(const tldr_solution *sol, const double *viol, do
 }
 
 
-/* Worst violation between the points of cur, per interval into *viol (reallocated to the interval count). */
-static tldr_status check(const tldr_task *t, tldr_stage_output *cur, double **viol, tldr_ocp_violation *worst,
+/* Worst violation between the points of cur, per interval into *viol (reallocated to the interval count), and per
+ * quantity into rr->each. */
+static tldr_status check(const tldr_task *t, tldr_stage_output *cur, double **viol, tldr_refine_record *rr,
                          tldr_error *err)
 {
     const int nint = tldr_solution_intervals(&cur->solution);
     double *nv = realloc(*viol, sizeof(double) * (size_t)(nint + 1));
     if (!nv) return tldr_error_set(err, TLDR_ERR_NOMEM, "refine: out of memory (%d intervals)", nint);
     *viol = nv;
-    return tldr_ocp_check_between(cur->ocp, &cur->solution, t->solve.check_samples, nv, worst, err);
+    return tldr_ocp_check_between_each(cur->ocp, &cur->solution, t->solve.check_samples, nv, &rr->final, rr->each,
+                                       TLDR_BETWEEN_EACH_MAX, &rr->neach, err);
 }
 
 tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings *ss0, int passes, double eps,
@@ -62,7 +64,7 @@ tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings 
     memset(rr, 0, sizeof *rr);
     const double tol = t->solve.refine_tol;
     double *viol = NULL;
-    tldr_status st = check(t, cur, &viol, &rr->final, err);
+    tldr_status st = check(t, cur, &viol, rr, err);
     rr->intervals[0] = tldr_solution_intervals(&cur->solution);
     rr->worst[0] = rr->final.worst;
     rr->iterations[0] = rec->iterations;
@@ -108,7 +110,7 @@ tldr_status tldr_pipeline_refine(const tldr_task *t, const tldr_solver_settings 
         *cur = next;
         rec->last = cur->solver;
         rr->npasses++;
-        st = check(t, cur, &viol, &rr->final, err);
+        st = check(t, cur, &viol, rr, err);
         rr->intervals[rr->npasses] = tldr_solution_intervals(&cur->solution);
         rr->worst[rr->npasses] = rr->final.worst;
         rr->iterations[rr->npasses] = cur->solver.iterations;

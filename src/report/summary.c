@@ -93,7 +93,14 @@ static void write_between(FILE *f, const tldr_task *t, const tldr_refine_record 
         tldr_json_string(f, rr->final.what);
         fprintf(f, ", \"at_s\": %.4f", rr->final.t_s);
     }
-    fprintf(f, ", \"meshes\": [");
+    fprintf(f, ", \"quantities\": [");
+    for (int k = 0; k < rr->neach; k++) {
+        fprintf(f, "%s{\"what\": ", k ? ", " : "");
+        tldr_json_string(f, rr->each[k].what);
+        fprintf(f, ", \"worst\": %.4g, \"at_s\": %.4f, \"phase\": %d}", rr->each[k].worst, rr->each[k].t_s,
+                rr->each[k].phase);
+    }
+    fprintf(f, "], \"meshes\": [");
     for (int k = 0; k <= rr->npasses; k++)
         fprintf(f, "%s{\"intervals\": %d, \"worst\": %.4g, \"objective\": %.10g, \"iterations\": %d}", k ? ", " : "",
                 rr->intervals[k], rr->worst[k], rr->objective[k], rr->iterations[k]);

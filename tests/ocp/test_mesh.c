@@ -209,6 +209,60 @@ int main(void)
     }
     solved_free(&a);
 
+    /* check_between_each: one entry per violated quantity and side, merged over phases, worst first, capped */
+    if (solve(prob_two_phase_min_time, &m, TLDR_TRAPEZOID, 8, NULL, NULL, NULL, &a)) {
+        /* tightened after the solve: v <= 14 m/s in phase 0 and 12 m/s in phase 1 (the optimum peaks at 20 m/s at the
+         * switch: one entry, phase 1's, replacing phase 0's) and p <= 200 m in phase 1 only; scales are the problem's,
+         * 300 m and 20 m/s */
+        const double v_his[2] = {14.0, 12.0}, p_hi = 200.0;
+        for (int p = 0; p < 2; p++) tldr_ocp_phase(a.ocp, p)->x_hi[1] = v_his[p];
+        tldr_ocp_phase(a.ocp, 1)->x_hi[0] = p_hi;
+        double want_v[2] = {0, 0}, want_p = 0, x[2], u[1];
+        for (int p = 0; p < 2; p++) {
+            const tldr_phase_solution *ps = &a.sol.phases[p];
+            for (int k = 0; k < ps->intervals; k++)
+                for (int j = 1; j < 10; j++) {
+                    const double t = ps->t0_s + ps->duration_s * (ps->mesh[k] + (ps->mesh[k + 1] - ps->mesh[k]) * j / 10.0);
+                    tldr_solution_eval_phase(&a.sol, p, t, x, u, &err);
+                    want_v[p] = fmax(want_v[p], (x[1] - v_his[p]) / 20.0);
+                    if (p == 1) want_p = fmax(want_p, (x[0] - p_hi) / 300.0);
+                }
+        }
+        tldr_ocp_violation w, each[4], one[1];
+        int n = -1, n1 = -1;
+        int okc = tldr_ocp_check_between_each(a.ocp, &a.sol, 10, NULL, &w, each, 4, &n, &err) == TLDR_OK &&
+                  tldr_ocp_check_between_each(a.ocp, &a.sol, 10, NULL, &w, one, 1, &n1, &err) == TLDR_OK;
+        const int iv = okc && n == 2 && strstr(each[0].what, "state v above") ? 0 : 1, ip = 1 - iv;
+        tap_ok(okc && n == 2 && strcmp(each[iv].what, "state v above its upper bound") == 0 &&
+                   strcmp(each[ip].what, "state p above its upper bound") == 0 &&
+                   fabs(each[iv].worst - fmax(want_v[0], want_v[1])) < 1e-12 && each[iv].phase == 1 && want_v[1] > want_v[0] + 0.05 &&
+                   fabs(each[ip].worst - want_p) < 1e-12 && each[ip].phase == 1 && each[0].worst >= each[1].worst,
+               "check_between_each: v (%.4f, phase %d; resampled %.4f and %.4f per phase) and p (%.4f; resampled %.4f), "
+               "worst first, %d entries", n > 0 ? each[iv].worst : NAN, n > 0 ? each[iv].phase : -1, want_v[0],
+               want_v[1], n > 1 ? each[ip].worst : NAN, want_p, n);
+        tap_ok(okc && n1 == 1 && strcmp(one[0].what, each[0].what) == 0 && one[0].worst == w.worst &&
+                   each[0].worst == w.worst && each[0].t_s == w.t_s,
+               "check_between_each: cap 1 keeps the worst (%s), which is the overall worst", n1 == 1 ? one[0].what : "-");
+        /* the other way round (phase 0 worse): phase 1's smaller violation does not replace it */
+        tldr_ocp_phase(a.ocp, 0)->x_hi[1] = 12.0;
+        tldr_ocp_phase(a.ocp, 1)->x_hi[1] = 14.0;
+        okc = tldr_ocp_check_between_each(a.ocp, &a.sol, 10, NULL, &w, each, 4, &n, &err) == TLDR_OK;
+        int found = -1;
+        for (int k = 0; okc && k < n; k++)
+            if (strcmp(each[k].what, "state v above its upper bound") == 0) found = k;
+        tap_ok(okc && n == 2 && found >= 0 && each[found].phase == 0 && fabs(each[found].worst - (want_v[0] + 2.0 / 20.0)) < 1e-12,
+               "check_between_each: v worse in phase 0 is kept there (%.4f, phase %d)", found >= 0 ? each[found].worst
+               : NAN, found >= 0 ? each[found].phase : -1);
+        for (int p = 0; p < 2; p++) tldr_ocp_phase(a.ocp, p)->x_hi[1] = INFINITY;
+        tldr_ocp_phase(a.ocp, 1)->x_hi[0] = INFINITY;
+        okc = tldr_ocp_check_between_each(a.ocp, &a.sol, 10, NULL, &w, each, 4, &n, &err) == TLDR_OK;
+        tap_ok(okc && n == (w.worst > 0) && (n == 0 || strcmp(each[0].what, w.what) == 0),
+               "check_between_each: untightened, %d entries (worst %.1e)", n, w.worst);
+        tap_ok(tldr_ocp_check_between_each(a.ocp, &a.sol, 10, NULL, &w, each, 0, &n, &err) == TLDR_ERR_INVALID &&
+                   strstr(err.msg, "cap"), "check_between_each: cap 0 refused (%s)", err.msg);
+    }
+    solved_free(&a);
+
     /* bad meshes are refused with the reason */
     tldr_ocp *o = NULL;
     tldr_ocp_settings os;
