@@ -41,6 +41,19 @@ static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_res
             rr->final.worst > 0 ? rr->final.what : "",
             tol > 0 && rr->final.worst > tol && t->solve.refine_passes == 0
                 ? " (transcription.refine_passes > 0 refines the mesh until it is below refine_tol)" : "");
+    int above = 0;
+    for (int k = 0; k < rr->neach; k++) above += tol > 0 && rr->each[k].worst > tol;
+    if (above > 1) { /* the worst is named above; the next ones that exceed refine_tol, so none hides behind it */
+        enum { SHOWN = 4 };
+        fprintf(out, "  also above refine_tol = %.2g:", tol);
+        for (int k = 1; k < above && k <= SHOWN; k++)
+            fprintf(out, "%s %s %.2g at %.4g s", k > 1 ? ";" : "", rr->each[k].what, rr->each[k].worst,
+                    rr->each[k].t_s);
+        if (above > SHOWN + 1)
+            fprintf(out, "; and %s%d more (summary.json between_points.quantities)",
+                    above == TLDR_BETWEEN_EACH_MAX ? "at least " : "", above - SHOWN - 1); /* the list is capped */
+        fprintf(out, "\n");
+    }
     fprintf(out, "wrote %s/ (schedule.csv, summary.json, SVG plots%s)\n", dir,
             exported ? ", firmware setpoints" : "");
 }

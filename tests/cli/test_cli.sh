@@ -95,6 +95,26 @@ grep -q '"constraint_margins"' "$tmp/lev/summary.json" && grep -q '"contacts_s"'
 ok $? "summary.json has constraint margins and per-rod contact intervals"
 if grep -q '"solve_seconds"' "$tmp/lev/reference.json"; then ok 1 "reference.json has no timings"; else ok 0 "reference.json has no timings"; fi
 
+# Between the points: every quantity above refine_tol is named (the CLI's lines) and summary.json lists the violated
+# quantities worst first. leverage.yaml unrefined has three above 5e-5 (clear_9, eom_theta on both sides) and more than
+# 12 above 1e-8 (rod extensions and speeds, 5e-8 to 9e-8 beyond their bounds).
+sed -e 's/^  refine_passes: .*/  refine_passes: 0\n  refine_tol: 1e-8/' "$root/problems/leverage.yaml" >"$tmp/lev0.yaml"
+"$exe" solve "$tmp/lev0.yaml" -o "$tmp/lev0" --no-verify >"$tmp/lev0.out" 2>"$tmp/stderr"; rc=$?
+ok $(( rc != 0 )) "unrefined leverage.yaml exits 0 (got $rc; $(msg "$tmp/stderr"))"
+grep -q "^between the points .*output clear_9 below its lower bound" "$tmp/lev0.out" &&
+    grep -q "^  also above refine_tol = 1e-08: output eom_theta above its upper bound .* at .* s; output eom_theta below its lower bound .*; and at least 7 more (summary.json between_points.quantities)$" "$tmp/lev0.out"
+ok $? "the worst and the other quantities above refine_tol are printed: $(grep -A1 '^between the points' "$tmp/lev0.out" | tr '\n' ' ')"
+/usr/bin/python3 - "$tmp/lev0/summary.json" <<'PY'
+import json, sys
+b = json.load(open(sys.argv[1]))["between_points"]
+q = b["quantities"]
+assert q and q[0]["what"] == b["where"] and q[0]["worst"] == b["worst"], (q[:1], b["where"], b["worst"])
+assert all(q[i]["worst"] >= q[i + 1]["worst"] for i in range(len(q) - 1)), q
+assert len({e["what"] for e in q}) == len(q) <= 12, q
+assert sum(e["worst"] > 5e-5 for e in q) == 3 and len(q) == 12 and q[-1]["worst"] > 1e-8, q
+PY
+ok $? "summary.json between_points.quantities: the worst first, sorted, distinct, three above 5e-5, 12 in all"
+
 # Results are one set: a folder that held another problem's results holds no stale file afterwards (V5), and a run
 # that fails leaves the old set exactly as it was.
 "$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/set" >/dev/null 2>&1
