@@ -51,6 +51,29 @@ static double schedule_deviation(const tldr_solution *s, const char *csv, int *r
     return worst;
 }
 
+/* The margins of limits: that hold between the points on every shipped mesh (docs/ocp.md 5d): the shell's and the
+ * edge's minimum normal forces, the shell's and the tips' friction cones, the rod speeds. (The edge's cone, the force
+ * ceiling and the soft touch-downs do not on the unrefined rolls and climbs; the table there has the numbers.) */
+static void between_margins(const char *name, const tldr_refine_record *rr)
+{
+    static const char *const held[] = {"output N_s ", "output R_n ", "output sphere_cone_", "output tip_cone_",
+                                       "state ldot_"};
+    const double tol = 1e-4;
+    double worst = 0;
+    char what[96] = "none";
+    for (int k = 0; k < rr->neach; k++)
+        for (size_t h = 0; h < sizeof held / sizeof held[0]; h++)
+            if (strncmp(rr->each[k].what, held[h], strlen(held[h])) == 0 && rr->each[k].worst > worst) {
+                worst = rr->each[k].worst;
+                snprintf(what, sizeof what, "%s at %.4f s", rr->each[k].what, rr->each[k].t_s);
+            }
+    /* a full list whose last entry is above tol could hide a margin further down */
+    const int complete = rr->neach < TLDR_BETWEEN_EACH_MAX || rr->each[rr->neach - 1].worst <= tol;
+    tap_ok(complete && worst <= tol, "%s: between the points the normal-force, shell and tip cone and rod speed margins "
+           "hold within %.0e of scale (worst %.2e: %s; %d quantities violated at all%s)", name, tol, worst, what,
+           rr->neach, complete ? "" : ", list full above tol");
+}
+
 int main(int argc, char **argv)
 {
     const char *root = argc > 1 ? argv[1] : ".";
@@ -82,6 +105,7 @@ int main(int argc, char **argv)
             tap_ok(rows == points && dev <= 1e-4, "%s: schedule matches the reference (%d rows, worst state deviation "
                    "%.2e of its column's magnitude)", shipped[k], rows, dev);
         }
+        if (st == TLDR_OK) between_margins(shipped[k], &rep.res.record.refine);
         free(json);
         free(csv);
         solved_free(&rep);
