@@ -49,7 +49,8 @@ limits:
                            # 0.1 (3.40278 s) 10 of 20 samples of a +-10 % friction, +-5 % mass spread verify (most
                            # with rod 9 over 0.22 m/s or landing at 0.05 m/s), with 0.3 (3.50796 s) 19 of 20 do, and
                            # 92 of 100 with seeds 2 and 3 (0.1: 58); 0.25 and 0.28: 19, 0.35: 16, 0.4: 15. Measured
-                           # before limits.pivot_push_start (default 0.5): with it 3.57265 s, 20 of 20, 99 of 100
+                           # before limits.pivot_push_start (default 0.5): with it 3.57265 s, 20 of 20, 99 of 100;
+                           # with the between-points back-off as well (docs/ocp.md 5d) 3.57914 s, 20 of 20, 99 of 100
   pivot_land_first: true   # in the pivot a rod pushes only once its foot is down at the point before: no force
                            # ramped in while the foot is in the air (which the firmware table cannot play)
 contact:

@@ -23,7 +23,7 @@ static tldr_status copy_phase(tldr_ocp *dst, const tldr_phase *a, tldr_error *er
     copy_values(b->lag_lin, a->lag_lin, ny); copy_values(b->lag_quad, a->lag_quad, ny);
     copy_values(b->rate_quad, a->rate_quad, nu);
     copy_values(b->x_scale, a->x_scale, nx); copy_values(b->u_scale, a->u_scale, nu);
-    copy_values(b->c_scale, a->c_scale, nc);
+    copy_values(b->c_scale, a->c_scale, nc); copy_values(b->c_backoff, a->c_backoff, nc);
     copy_values(b->x_guess0, a->x_guess0, nx); copy_values(b->x_guessf, a->x_guessf, nx);
     copy_values(b->u_guess, a->u_guess, nu);
     b->duration_lo_s = a->duration_lo_s;

@@ -78,8 +78,8 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     tldr_phase *ph = &o->phases[o->nphases];
     memset(ph, 0, sizeof *ph);
     const int nx = model->nx, nu = model->nu, nc = model->nc, ny = nx + nu + nc;
-    /* one block: 14 bound arrays (x: 6 of nx, u: 6 of nu, c: 4 of nc), lag 2*ny, scales, guesses */
-    size_t total = (size_t)6 * nx + 6 * (size_t)nu + 4 * (size_t)nc + 2 * (size_t)ny + (size_t)(nx + nu + nc) +
+    /* one block: 16 bound arrays (x: 6 of nx, u: 6 of nu, c: 4 of nc), lag 2*ny, scales, back-offs, guesses */
+    size_t total = (size_t)6 * nx + 6 * (size_t)nu + 5 * (size_t)nc + 2 * (size_t)ny + (size_t)(nx + nu + nc) +
                    2 * (size_t)nx + 2 * (size_t)nu + 1;
     double *b = malloc(sizeof *b * total);
     if (!b) return tldr_error_set(err, TLDR_ERR_NOMEM, "ocp: out of memory");
@@ -91,7 +91,7 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     TAKE(ph->uf_lo, nu); TAKE(ph->uf_hi, nu);
     TAKE(ph->c_lo, nc); TAKE(ph->c_hi, nc); TAKE(ph->cf_lo, nc); TAKE(ph->cf_hi, nc);
     TAKE(ph->lag_lin, ny); TAKE(ph->lag_quad, ny);
-    TAKE(ph->x_scale, nx); TAKE(ph->u_scale, nu); TAKE(ph->c_scale, nc);
+    TAKE(ph->x_scale, nx); TAKE(ph->u_scale, nu); TAKE(ph->c_scale, nc); TAKE(ph->c_backoff, nc);
     TAKE(ph->x_guess0, nx); TAKE(ph->x_guessf, nx); TAKE(ph->u_guess, nu); TAKE(ph->rate_quad, nu);
 #undef TAKE
     for (int i = 0; i < nx; i++) {
@@ -108,6 +108,7 @@ tldr_status tldr_ocp_add_phase(tldr_ocp *o, const tldr_model *model, int interva
     }
     for (int i = 0; i < nc; i++) {
         ph->c_lo[i] = ph->cf_lo[i] = -INFINITY; ph->c_hi[i] = ph->cf_hi[i] = INFINITY; ph->c_scale[i] = 0;
+        ph->c_backoff[i] = 0;
     }
     for (int i = 0; i < ny; i++) ph->lag_lin[i] = ph->lag_quad[i] = 0;
     ph->model = model;
@@ -452,6 +453,12 @@ static tldr_status validate_phase(const tldr_phase *ph, int p, tldr_error *err)
         if (!(ph->c_lo[i] <= ph->c_hi[i]) || !(ph->cf_lo[i] <= ph->cf_hi[i]))
             return tldr_error_set(err, TLDR_ERR_INVALID, "ocp: phase %d: output '%s' bounds are empty", p,
                                   m->ops->var_info(m, TLDR_VAR_OUTPUT, i).name);
+        else if (!(ph->c_backoff[i] >= 0 && isfinite(ph->c_backoff[i])) ||
+                 (ph->c_lo[i] < ph->c_hi[i] && !(ph->c_lo[i] + ph->c_backoff[i] <= ph->c_hi[i] - ph->c_backoff[i])))
+            return tldr_error_set(err, TLDR_ERR_INVALID,
+                                  "ocp: phase %d: output '%s' back-off %g is negative, not finite or empties its bounds "
+                                  "[%g, %g]", p, m->ops->var_info(m, TLDR_VAR_OUTPUT, i).name, ph->c_backoff[i],
+                                  ph->c_lo[i], ph->c_hi[i]);
     return TLDR_OK;
 }
 
@@ -562,8 +569,9 @@ void tldr_ocp_refresh_bounds(tldr_ocp *o)
         for (int q = 0; q < L->npoints; q++)
             for (int j = 0; j < L->npath; j++) {
                 int r = L->row_path0 + q * L->npath + j, c = L->path_idx[j];
-                o->g_lo[r] = ph->c_lo[c];
-                o->g_hi[r] = ph->c_hi[c];
+                const double back = ph->c_lo[c] < ph->c_hi[c] ? ph->c_backoff[c] : 0.0; /* inf +- b stays inf */
+                o->g_lo[r] = ph->c_lo[c] + back;
+                o->g_hi[r] = ph->c_hi[c] - back;
                 double b[2] = {ph->c_lo[c], ph->c_hi[c]};
                 o->g_scale[r] = auto_scale(ph->c_scale[c], b, 2);
             }

@@ -55,6 +55,11 @@ typedef struct tldr_phase {
      * damps the trapezoid's odd-even control chatter, which the state equations cannot see. */
     double *rate_quad;
     double *x_scale, *u_scale, *c_scale;   /* 0: automatic */
+    /* nc, >= 0 (default 0; units of the output): at the collocation points an inequality path bound is enforced this
+     * much inside, c_lo + c_backoff <= c <= c_hi - c_backoff (an equality, c_lo == c_hi, is not moved), so that the
+     * interpolated solution, which can overshoot a bound that is active over an arc by O(h^2) between the points,
+     * still meets c_lo <= c <= c_hi there. tldr_ocp_check_between measures against the bounds themselves. */
+    double *c_backoff;
     double *x_guess0, *x_guessf, *u_guess; /* straight-line initial guess; NAN: automatic */
 } tldr_phase;
 

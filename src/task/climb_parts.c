@@ -194,6 +194,7 @@ tldr_status tldr_climb_edge_support(const tldr_problem *p, const tldr_consistent
     if (rn < 0 || em < 0 || ep < 0 || sc < 0 || xc < 0)
         return tldr_error_set(err, TLDR_ERR_INVALID, "climb: the edge model lacks R_n, edge cones, sphere_clear or x_cm");
     ph->c_lo[em] = ph->c_lo[ep] = 0.0; /* the cones carry limits.friction_margin (rod_phase.h) */
+    ph->c_backoff[em] = ph->c_backoff[ep] = TLDR_EDGE_CONE_BACKOFF * Mg;
     ph->c_lo[rn] = p->limits.min_edge_force * Mg; /* the edge carries the sphere, with a margin */
     ph->c_scale[rn] = ph->c_scale[em] = ph->c_scale[ep] = Mg;
     ph->c_lo[sc] = 0.0;

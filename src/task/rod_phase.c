@@ -175,6 +175,7 @@ tldr_status tldr_rod_phase_constraints(const tldr_problem *p, const tldr_consist
         ph->c_scale[g] = r;
         ph->c_lo[F] = -F_plan;
         ph->c_hi[F] = F_plan;
+        ph->c_backoff[F] = TLDR_FORCE_BACKOFF * F_plan;
         if (lever) continue;
         ph->c_lo[tc] = ph->c_hi[tc] = 0.0; /* T_i = mu_t lambda_i */
         ph->c_scale[tc] = Mg;

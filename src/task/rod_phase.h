@@ -6,6 +6,12 @@
 #include "task/builder.h"
 
 #define TLDR_PUSH_EXTENSION_M 3e-4 /* a rod pushes with at most max_force * l / this extension (push_room_i) */
+/* How far inside a limit that is active over an arc the plan keeps at the collocation points (ocp.h c_backoff), so
+ * that it holds between them too. Without it the unrefined shipped meshes overshoot the rods' force ceiling by up to
+ * 2.1e-3 of the planned ceiling and the edge's friction cones by up to 4.6e-4 M g between the points (docs/ocp.md
+ * 5d); each back-off is about twice that. */
+#define TLDR_FORCE_BACKOFF 5e-3     /* of the planned force ceiling */
+#define TLDR_EDGE_CONE_BACKOFF 1e-3 /* of M g */
 
 /* Consistent-model parameters from the problem (step geometry included for climbs). */
 void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);

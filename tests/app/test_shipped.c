@@ -51,13 +51,14 @@ static double schedule_deviation(const tldr_solution *s, const char *csv, int *r
     return worst;
 }
 
-/* The margins of limits: that hold between the points on every shipped mesh (docs/ocp.md 5d): the shell's and the
- * edge's minimum normal forces, the shell's and the tips' friction cones, the rod speeds. (The edge's cone, the force
- * ceiling and the soft touch-downs do not on the unrefined rolls and climbs; the table there has the numbers.) */
+/* The margins of limits: hold between the points on every shipped mesh (docs/ocp.md 5d): the shell's and the edge's
+ * minimum normal forces, the shell's, the tips' and the edge's friction cones, the rods' force ceiling (the last two
+ * with their back-off at the points) and the rod speeds. (The soft touch-downs do not on the unrefined rolls and
+ * climbs; the table there has the numbers.) */
 static void between_margins(const char *name, const tldr_refine_record *rr)
 {
     static const char *const held[] = {"output N_s ", "output R_n ", "output sphere_cone_", "output tip_cone_",
-                                       "state ldot_"};
+                                       "output edge_cone_", "output F_", "state ldot_"};
     const double tol = 1e-4;
     double worst = 0;
     char what[96] = "none";
@@ -69,8 +70,8 @@ static void between_margins(const char *name, const tldr_refine_record *rr)
             }
     /* a full list whose last entry is above tol could hide a margin further down */
     const int complete = rr->neach < TLDR_BETWEEN_EACH_MAX || rr->each[rr->neach - 1].worst <= tol;
-    tap_ok(complete && worst <= tol, "%s: between the points the normal-force, shell and tip cone and rod speed margins "
-           "hold within %.0e of scale (worst %.2e: %s; %d quantities violated at all%s)", name, tol, worst, what,
+    tap_ok(complete && worst <= tol, "%s: between the points the normal-force, friction-cone, force-ceiling and rod speed "
+           "margins hold within %.0e of scale (worst %.2e: %s; %d quantities violated at all%s)", name, tol, worst, what,
            rr->neach, complete ? "" : ", list full above tol");
 }
 

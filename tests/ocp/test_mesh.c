@@ -5,7 +5,8 @@
  * - tldr_ocp_guess_from puts the old interpolant's values on the new mesh's points (checked point by point);
  * - re-solving on the same mesh from tldr_ocp_guess_from + tldr_ocp_duals_extract/_guess converges at once;
  * - tldr_ocp_check_between agrees with an independent resampling here, and with the Bernstein bound the
- *   Bryson–Denham state constraint p <= 1/9 holds over whole intervals, not only at the points. */
+ *   Bryson–Denham state constraint p <= 1/9 holds over whole intervals, not only at the points;
+ * - a path bound's back-off (c_backoff) is enforced at the points, and checked against the bound itself. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,6 +93,25 @@ static double resample_worst(const solved *s, const tldr_model *m, double x_hi, 
             if (isfinite(c_hi)) worst = fmax(worst, (y[m->nx] - c_hi) / c_scale);
         }
     return worst;
+}
+
+/* The block move with its power bound a v <= 2 and a control-rate penalty, and the same with the bound enforced
+ * POWER_BACKOFF inside at the points (ocp.h c_backoff). Without the penalty the trapezoid's control chatters between
+ * the points and a back-off feeds the chatter (measured: 0.127 of scale above the bound between the points without
+ * one, 0.185 with 0.1); with it the overshoot is 0.0885 of scale (0.177), and 0.2 removes it (0.1 leaves 0.022). */
+#define POWER_RATE 1e-2
+#define POWER_BACKOFF 0.2
+static tldr_status prob_power_smooth(tldr_ocp *o, int N, void *ctx, tldr_error *err)
+{
+    tldr_status st = prob_block_move_power(o, N, ctx, err);
+    if (st == TLDR_OK) tldr_ocp_phase(o, tldr_ocp_num_phases(o) - 1)->rate_quad[0] = POWER_RATE;
+    return st;
+}
+static tldr_status prob_power_smooth_backoff(tldr_ocp *o, int N, void *ctx, tldr_error *err)
+{
+    tldr_status st = prob_power_smooth(o, N, ctx, err);
+    if (st == TLDR_OK) tldr_ocp_phase(o, tldr_ocp_num_phases(o) - 1)->c_backoff[0] = POWER_BACKOFF;
+    return st;
 }
 
 int main(void)
@@ -198,6 +218,42 @@ int main(void)
         free(per);
     }
     solved_free(&a);
+
+    /* c_backoff: the power bound a v <= 2 enforced POWER_BACKOFF inside at the points; the check measures against 2
+     * itself, and the back-off keeps the interpolant below it between the points */
+    if (solve(prob_power_smooth, &m, TLDR_TRAPEZOID, 10, NULL, NULL, NULL, &a) &&
+        solve(prob_power_smooth_backoff, &m, TLDR_TRAPEZOID, 10, NULL, NULL, NULL, &b)) {
+        const tldr_phase_solution *ps = &b.sol.phases[0];
+        double top = -INFINITY;
+        for (int q = 0; q < ps->npoints; q++) top = fmax(top, ps->c[(size_t)q * ps->nc]);
+        tldr_ocp_violation wa, wb;
+        const int okc = tldr_ocp_check_between(a.ocp, &a.sol, 10, NULL, &wa, &err) == TLDR_OK &&
+                        tldr_ocp_check_between(b.ocp, &b.sol, 10, NULL, &wb, &err) == TLDR_OK;
+        const double mine = resample_worst(&b, &m, INFINITY, 2.0, 2.0);
+        tap_ok(okc && fabs(top - (2.0 - POWER_BACKOFF)) < 1e-7 && wa.worst > 1e-3 && wb.worst == 0 && mine <= 0 &&
+                   b.sol.objective > a.sol.objective,
+               "c_backoff: a v peaks at %.7f = 2 - %.2f at the points; between them %.2e of scale above 2 (without the "
+               "back-off %.2e; resampled %.2e); objective %.6f against %.6f", top, POWER_BACKOFF, wb.worst, wa.worst,
+               mine, b.sol.objective, a.sol.objective);
+    }
+    solved_free(&a);
+    solved_free(&b);
+    {
+        tldr_ocp_settings os;
+        tldr_ocp_settings_default(&os);
+        tldr_ocp *o = NULL;
+        int ok = tldr_ocp_create(&o, &os, &err) == TLDR_OK && prob_block_move_power(o, 4, &m, &err) == TLDR_OK;
+        tldr_phase *ph = ok ? tldr_ocp_phase(o, 0) : NULL;
+        if (ph) ph->c_backoff[0] = -0.1;
+        const int neg = ph && tldr_ocp_build(o, &err) == TLDR_ERR_INVALID && strstr(err.msg, "output 'av' back-off");
+        if (ph) {
+            ph->c_backoff[0] = 1.0;
+            ph->c_lo[0] = 0.5; /* [0.5 + 1, 2 - 1] is empty */
+        }
+        const int empty = ph && tldr_ocp_build(o, &err) == TLDR_ERR_INVALID && strstr(err.msg, "empties its bounds");
+        tap_ok(neg && empty, "a negative back-off, or one that empties the bounds, is refused (%s)", err.msg);
+        tldr_ocp_free(o);
+    }
 
     /* Bryson–Denham: p <= 1/9 over whole intervals (Bernstein control-point bound), not only at the nodes */
     if (solve(prob_bryson_denham, &m, TLDR_TRAPEZOID, 10, NULL, NULL, NULL, &a)) {
