@@ -23,7 +23,7 @@ limits:
                            # 0.1 s the plan (4.338 s) fails its replay (rod 0 lags 5.4 mm); at 0.3 s (4.60632 s) it
                            # verifies and 19 of 20 samples of a +-10 % friction, +-5 % mass spread do (one has rod 8
                            # land at 0.0502 m/s); at 0.35 s (4.61819 s) all 20 do, at +-20 % too, and so do 200 of
-                           # 200 more (seeds 2 and 3, 50 samples each, friction +-10 % and +-20 %); 4.62040 s with the
+                           # 200 more (seeds 2 and 3, 50 samples each, friction +-10 % and +-20 %); 4.62262 s with the
                            # between-points back-off of the force ceiling (docs/ocp.md 5d), the same counts
 task:
   type: roll

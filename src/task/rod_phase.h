@@ -9,8 +9,9 @@
 /* How far inside a limit that is active over an arc the plan keeps at the collocation points (ocp.h c_backoff), so
  * that it holds between them too. Without it the unrefined shipped meshes overshoot the rods' force ceiling by up to
  * 2.1e-3 of the planned ceiling and the edge's friction cones by up to 4.6e-4 M g between the points (docs/ocp.md
- * 5d); each back-off is about twice that. */
-#define TLDR_FORCE_BACKOFF 5e-3     /* of the planned force ceiling */
+ * 5d). The edge's back-off is about twice its overshoot; the force's is larger because 3e-3 and 5e-3 each tipped a
+ * solve into a worse local optimum (docs/ocp.md 5d). */
+#define TLDR_FORCE_BACKOFF 1e-2     /* of the planned force ceiling */
 #define TLDR_EDGE_CONE_BACKOFF 1e-3 /* of M g */
 
 /* Consistent-model parameters from the problem (step geometry included for climbs). */

@@ -22,7 +22,7 @@ test('shipped', executable('test_shipped', 'test_shipped.c', include_directories
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : ['app', 'slow'], env : solve_env,
   timeout : 1200)
 test('scheduled', executable('test_scheduled', 'test_scheduled.c', include_directories : test_inc,
-  dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 600)
+  dependencies : solve_deps), protocol : 'tap', suite : ['app', 'slow'], env : solve_env, timeout : 900)
 test('touchdown_hold', executable('test_touchdown_hold', 'test_touchdown_hold.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app', timeout : 60)
 test('rod_usage', executable('test_rod_usage', 'test_rod_usage.c', include_directories : test_inc,

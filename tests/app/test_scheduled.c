@@ -257,9 +257,11 @@ int main(void)
     tap_diag("objectives [s]: scheduled auto %.9f, [0, 9] %.9f, [0, none] %.9f; implicit cold %.9f (%d iterations), "
              "implicit warm %.9f (%d iterations + %d scheduled)", obj_auto, obj_09, obj_coast, obj_cold, it_cold,
              obj_warm, it_warm, it_sched);
-    /* Measured at N = 20 (with the idle-tip term and the push room): scheduled 3.065249 s, implicit cold 3.880477
-     * (+26.6 %), warm 4.098956 (+5.6 % over the cold one: from the scheduled solution, whose switches fall between
-     * this mesh's points, Ipopt ends in another local optimum). Before those rows: 2.988948, 3.621968 (+21 %),
+    /* Measured at N = 20 (with the idle-tip term, the push room and the force ceiling's back-off): scheduled
+     * 3.073129 s (902 iterations), implicit cold 3.886769 (+26.5 %), warm 4.099510 (+5.5 % over the cold one: from
+     * the scheduled solution, whose switches fall between this mesh's points, Ipopt ends in another local optimum);
+     * without the back-off 3.065249, 3.880477, 4.098956; with a back-off of 5e-3 instead of 1e-2 the scheduled solve
+     * ends at 4.438740 s, coasting backwards for 1.9 s (docs/ocp.md 5d). Before those rows: 2.988948, 3.621968 (+21 %),
      * 4.039059; on the same 80 intervals as the scheduled solve the implicit cold optimum was 3.095539 s (+3.6 %):
      * the gap is mostly the mesh quantisation of the switches. Pinned: scheduled <= implicit cold <= 1.30
      * scheduled, warm <= 1.40 scheduled (measured +34 %) and within 1.15 of cold. */
@@ -312,13 +314,14 @@ int main(void)
     tap_ok(ie_warm + ie_sched < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
            "(%d + %d < %d)", ie_sched, ie_warm, ie_cold);
     /* scheduled, then mesh refinement until every constraint holds within 1e-4 of its scale between the points
-     * (measured: 9 passes, 80 -> 202 intervals, 9.9e-5, objective 3.06525 -> 3.05026 s, 103 s CPU; after 6 passes
-     * the dynamics between the points were still 5.6e-4 off. Before the push-room and idle-tip rows: 6 passes,
-     * 80 -> 140, 2.98895 -> 2.97710 s) */
+     * (measured: 11 passes, 80 -> 191 intervals, 9.1e-5, objective 3.07313 -> 3.05766 s, 91 s CPU; the worst is not
+     * monotone: 1.1e-4 after 8 passes, 2.4e-4 after 9. Before the force ceiling's back-off: 9 passes, 80 -> 202,
+     * 9.9e-5, 3.06525 -> 3.05026 s, 103 s CPU; before the push-room and idle-tip rows: 6 passes, 80 -> 140,
+     * 2.98895 -> 2.97710 s) */
     {
         const char *refined = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
                               "task: {type: roll, target_roll: 0.5}\nhorizon: 60\n"
-                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 9}\n";
+                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 14}\n";
         tldr_problem pr;
         tldr_error e2 = {0};
         int okp = tldr_problem_parse_string(refined, "refined", &pr, &e2) == TLDR_OK;
