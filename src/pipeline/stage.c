@@ -26,6 +26,14 @@ static tldr_status transcribe(const tldr_task *t, const tldr_phase_mesh *meshes,
         const tldr_relaxed_output *ro = &t->relaxed[k];
         tldr_ocp_phase(*ocp, ro->phase)->c_hi[ro->output] = eps * ro->scale;
     }
+    /* The back-offs (ocp.h c_backoff) make the final plan hold its margins between the points; a relaxation the
+     * homotopy only passes through is solved without them, so the path to the last rung is the one the margins'
+     * bounds alone give (with them on every rung, gallery climbs that solve ended locally infeasible mid-ladder). */
+    if (st == TLDR_OK && t->nladder > 0 && !(eps <= t->ladder[t->nladder - 1]))
+        for (int p = 0; p < np; p++) {
+            tldr_phase *ph = tldr_ocp_phase(*ocp, p);
+            for (int i = 0; i < ph->nc; i++) ph->c_backoff[i] = 0;
+        }
     if (st == TLDR_OK) st = tldr_ocp_build(*ocp, err);
     return st;
 }

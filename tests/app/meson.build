@@ -39,6 +39,9 @@ test('shipped_spread', executable('test_shipped_spread', 'test_shipped_spread.c'
 test('homotopy_tol', executable('test_homotopy_tol', 'test_homotopy_tol.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app',
   env : solve_env, timeout : 60)
+test('backoff_rungs', executable('test_backoff_rungs', 'test_backoff_rungs.c', include_directories : test_inc,
+  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app',
+  env : solve_env, timeout : 60)
 test('climb_schedule', executable('test_climb_schedule', 'test_climb_schedule.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root() / 'problems'], protocol : 'tap', suite : 'app',
   env : solve_env, timeout : 120)
