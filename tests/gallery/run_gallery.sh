@@ -10,6 +10,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 n=0
 fail=0
+nsolved=0   # solved cases, and how many of them the plant's replay verifies (reported, not asserted: docs/simulation.md)
+nverified=0
 ok() { n=$((n + 1)); if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; fail=1; fi; }
 
 # problem text for one case; $1 name, $2 gravity, $3 rods, $4 stroke, $5 step height, $6 max force, $7 distance to
@@ -62,6 +64,8 @@ while read -r name g rods stroke ratio factor expect rest; do
         line=$(grep -m1 ": solved\|: acceptable" "$work/$name.out")
         ok $((rc != 0)) "$name (h $h m, onset $onset N, max_force $force N): solved (exit $rc${msg:+: $msg})"
         echo "# $name: ${line#*: } | between the points $between of scale | plant: $verdict"
+        nsolved=$((nsolved + 1))
+        [ "$verdict" = verified ] && nverified=$((nverified + 1))
         ;;
     refused)
         # refused before the solve: no Ipopt iterations, the message carries a force or a length
@@ -77,5 +81,6 @@ while read -r name g rods stroke ratio factor expect rest; do
         ;;
     esac
 done < "$root/tests/gallery/cases.txt"
+echo "# the plant verifies $nverified of the $nsolved solved cases"
 echo "1..$n"
 exit $fail
