@@ -13,6 +13,9 @@ add_project_arguments('-DTLDR_VERSION="' + meson.project_version() + '"', langua
 
 m_dep = cc.find_library('m', required : true)
 ipopt_dep = dependency('ipopt')
+# SCOTCH orders the KKT systems inside Ipopt's MUMPS; the solver resets its random generator before every solve
+# (src/solver/ipopt_solve.c). Debian ships no pkg-config file for it.
+scotch_dep = cc.find_library('scotch', has_headers : ['scotch/scotch.h'], required : true)
 yaml_dep = dependency('yaml-0.1')
 
 # Debian ships no pkg-config files for SUNDIALS (see shared toolchain notes): find the libraries directly.

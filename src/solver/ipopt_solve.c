@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <IpStdCInterface.h>
+#include <stdint.h>
+#include <scotch/scotch.h> /* after stdio.h and stdint.h, which it uses */
 
 #define IPOPT_INF 1e19
 
@@ -65,7 +67,7 @@ void tldr_solver_settings_default(tldr_solver_settings *s)
     s->print_level = 0;
     s->derivative_test_tol = 1e-5;
     s->warm_mu_init = 1e-4;
-    s->mumps_pivot_order = 0;
+    s->mumps_pivot_order = 3;
     s->mumps_mem_percent = 100;
     s->mumps_permuting_scaling = 0;
     s->mumps_scaling = 8;
@@ -394,6 +396,18 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
         zu[i] = (s->warm_start && z_hi) ? z_hi[i] : 0.0;
     }
 
+    /* SCOTCH 7 (MUMPS's ordering, mumps_pivot_order 3) reads its thread count from the environment at every
+     * ordering and by default orders with one thread per core, whose interleaving changes the ordering from run to
+     * run (problems/leverage.yaml: 113 to 197 iterations over four runs of the same binary and file). One thread
+     * makes it reproducible, whatever the caller's environment says. Its random generator starts from a fixed seed
+     * but runs on from one ordering to the next: reset, a solve does not depend on the solves before it in the
+     * process (a homotopy's rungs, a test's second solve: 107 and then 118 iterations without the reset). */
+    if (setenv("SCOTCH_PTHREAD_NUMBER", "1", 1) != 0) {
+        FreeIpoptProblem(p);
+        free(buf);
+        return tldr_error_set(err, TLDR_ERR_NOMEM, "solver: cannot set SCOTCH_PTHREAD_NUMBER (%s)", strerror(errno));
+    }
+    SCOTCH_randomReset();
     double obj = NAN;
     const double t0 = now_seconds(), c0 = cpu_seconds();
     int st = IpoptSolve(p, x, NULL, &obj, lam, zl, zu, &ctx);

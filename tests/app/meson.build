@@ -36,6 +36,9 @@ test('shipped_verdicts', executable('test_shipped_verdicts', 'test_shipped_verdi
 test('shipped_spread', executable('test_shipped_spread', 'test_shipped_spread.c',
   include_directories : test_inc, dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap',
   suite : ['app', 'slow'], timeout : 600)
+test('reproducible', executable('test_reproducible', 'test_reproducible.c', include_directories : test_inc,
+  dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app',
+  env : solve_env, timeout : 60)
 test('homotopy_tol', executable('test_homotopy_tol', 'test_homotopy_tol.c', include_directories : test_inc,
   dependencies : solve_deps), args : [meson.project_source_root()], protocol : 'tap', suite : 'app',
   env : solve_env, timeout : 60)

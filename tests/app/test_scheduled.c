@@ -207,7 +207,7 @@ static int solve_scheduled(const char *label, const char *schedule, int N, solve
 
 int main(void)
 {
-    const int N = 20;
+    const int N = 25;
     check_derived();
 
     solved rep;
@@ -257,10 +257,14 @@ int main(void)
     tap_diag("objectives [s]: scheduled auto %.9f, [0, 9] %.9f, [0, none] %.9f; implicit cold %.9f (%d iterations), "
              "implicit warm %.9f (%d iterations + %d scheduled)", obj_auto, obj_09, obj_coast, obj_cold, it_cold,
              obj_warm, it_warm, it_sched);
-    /* Measured at N = 20 (with the idle-tip term, the push room and the force ceiling's back-off): scheduled
-     * 3.073129 s (902 iterations), implicit cold 3.886769 (+26.5 %), warm 4.099510 (+5.5 % over the cold one: from
-     * the scheduled solution, whose switches fall between this mesh's points, Ipopt ends in another local optimum);
-     * without the back-off 3.065249, 3.880477, 4.098956; with a back-off of 5e-3 instead of 1e-2 the scheduled solve
+    /* Measured at N = 25 (SCOTCH ordering): scheduled 3.061770 s (655 iterations), implicit cold 3.838325 (+25.4 %),
+     * warm 3.735688 (-2.7 % against the cold one). N = 25 because at N = 20 the scheduled solve's local optimum
+     * depends on MUMPS's ordering of the KKT system: AMD and AMF 3.073129 s, QAMD 3.287078, SCOTCH 4.138693 (a 1.73 s
+     * coast backwards first); at N = 15 and 25 AMD and SCOTCH end at the same optimum (3.098976, 3.061770), at N = 30
+     * AMD at 3.610954 and SCOTCH at 3.052798. Measured before at N = 20 with AMD (with the idle-tip term, the push
+     * room and the force ceiling's back-off): scheduled 3.073129 s (902 iterations), implicit cold 3.886769
+     * (+26.5 %), warm 4.099510 (+5.5 % over the cold one: from the scheduled solution, whose switches fall between
+     * this mesh's points, Ipopt ends in another local optimum); without the back-off 3.065249, 3.880477, 4.098956; with a back-off of 5e-3 instead of 1e-2 the scheduled solve
      * ends at 4.438740 s, coasting backwards for 1.9 s (docs/ocp.md 5d). Before those rows: 2.988948, 3.621968 (+21 %),
      * 4.039059; on the same 80 intervals as the scheduled solve the implicit cold optimum was 3.095539 s (+3.6 %):
      * the gap is mostly the mesh quantisation of the switches. Pinned: scheduled <= implicit cold <= 1.30
@@ -314,14 +318,15 @@ int main(void)
     tap_ok(ie_warm + ie_sched < ie_cold, "min_effort: the warm start needs fewer iterations, scheduled included "
            "(%d + %d < %d)", ie_sched, ie_warm, ie_cold);
     /* scheduled, then mesh refinement until every constraint holds within 1e-4 of its scale between the points
-     * (measured: 11 passes, 80 -> 191 intervals, 9.1e-5, objective 3.07313 -> 3.05766 s, 91 s CPU; the worst is not
+     * (measured from 25 intervals per phase: 7 passes, 100 -> 182 intervals, 9.8e-5, objective 3.06177 -> 3.05861 s;
+     * from 20 with AMD: 11 passes, 80 -> 191 intervals, 9.1e-5, objective 3.07313 -> 3.05766 s, 91 s CPU; the worst is not
      * monotone: 1.1e-4 after 8 passes, 2.4e-4 after 9. Before the force ceiling's back-off: 9 passes, 80 -> 202,
      * 9.9e-5, 3.06525 -> 3.05026 s, 103 s CPU; before the push-room and idle-tip rows: 6 passes, 80 -> 140,
      * 2.98895 -> 2.97710 s) */
     {
         const char *refined = "robot: {radius: 0.4, mass: 25, rods: {count: 10, stroke: 0.1, max_force: 50}}\n"
                               "task: {type: roll, target_roll: 0.5}\nhorizon: 60\n"
-                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 20, refine_passes: 14}\n";
+                              "contact: {sequencing: scheduled}\ntranscription: {intervals: 25, refine_passes: 14}\n";
         tldr_problem pr;
         tldr_error e2 = {0};
         int okp = tldr_problem_parse_string(refined, "refined", &pr, &e2) == TLDR_OK;
