@@ -36,9 +36,9 @@ horizon: 60.0              # s, upper bound on each phase's duration
 transcription:
   method: trapezoid
   intervals: 20            # per phase (roll to the edge, pivot)
-  refine_passes: 0         # unrefined. Measured on this problem: 1 pass (40 -> 108 intervals) gives 3.99077 s,
-                           # 1256 its, about 90 s CPU, still 0.049 of scale between the points (a tip's approach row),
-                           # and that plan fails its replay (rod 9 lands at 0.16 m/s)
+  refine_passes: 0         # unrefined. Measured on this problem: 1 pass (40 -> 108 intervals) gives 4.00188 s,
+                           # 991 its, 56 s CPU, still 0.017 of scale between the points (a tip's approach row), and
+                           # that plan fails its replay (rod 8 lands on the step's top at 0.06 m/s)
 limits:
   friction_margin: 0.3     # friction use <= 0.7 at the shell and the edge (default 0.1: the rolling shell slips in the
                            # replay once the plan falls behind)
