@@ -1,6 +1,7 @@
 /* Sections kept as options for a later layer (problem.h tldr_problem_options): simulate:. The loader checks the shape
  * (mappings of plain scalars, at most two levels, no duplicates); the keys and values are the interpreting layer's
  * to check, with these positions for the messages. */
+#include <ctype.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -13,7 +14,16 @@ static tldr_status collect(const pv_ctx *c, const yt_node *map, const char *sect
         const yt_node *k = map->items[2 * i], *v = map->items[2 * i + 1];
         char path[96];
         if (k->kind != YT_SCALAR || !k->plain || k->len == 0 || strlen(k->text) != k->len)
-            return pv_fail(c, k->line, k->col, "%s%s: keys must be plain words", section, prefix);
+            return pv_fail(c, k->line, k->col, "%s%s%s: keys must be plain words", section, prefix[0] ? "." : "",
+                           prefix);
+        /* the keys are kept as "a.b" paths and printed back as nested mappings: a '.' or a space in a key would
+         * print as another key */
+        for (size_t j = 0; j < k->len; j++)
+            if (!isalnum((unsigned char)k->text[j]) && k->text[j] != '_' && k->text[j] != '-')
+                return pv_fail(c, k->line, k->col,
+                               "%s%s%s: keys must be plain words (got \"%.40s\": letters, digits, '_' and '-' only; "
+                               "nest a mapping instead of writing a '.')",
+                               section, prefix[0] ? "." : "", prefix, k->text);
         snprintf(path, sizeof path, "%s%s%s", prefix, prefix[0] ? "." : "", k->text);
         for (int j = 0; j < out->n; j++)
             if (strcmp(out->item[j].key, path) == 0)
