@@ -13,6 +13,7 @@ typedef struct tldr_app_solve_options {
     const char *outdir; /* NULL: results/<name> */
     int progress;       /* 1: one line per Ipopt iteration on log */
     int no_verify;      /* 1: no replay through the plant (--no-verify) */
+    int timing;         /* 1: a closing line on out with the CPU time of each part of the run (--timing) */
     FILE *out, *log;
 } tldr_app_solve_options;
 

@@ -10,7 +10,7 @@
 #include "report/report.h"
 #include "report/verification.h"
 
-static double cpu_s(void) { return (double)clock() / CLOCKS_PER_SEC; }
+double tldr_app_cpu_s(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
 /* The writers that apply, each into one file of a new set at dir. */
 static tldr_status write_set(const tldr_report *r, const char *dir, const tldr_app_products *want, tldr_error *err)
@@ -37,9 +37,12 @@ static tldr_status write_set(const tldr_report *r, const char *dir, const tldr_a
 }
 
 tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_result *res, const char *dir,
-                                   const tldr_app_products *want, tldr_app_outcome *outcome, tldr_error *err)
+                                   const tldr_app_products *want, const tldr_run_timing *before,
+                                   tldr_app_outcome *outcome, tldr_error *err)
 {
     memset(outcome, 0, sizeof *outcome);
+    if (before) outcome->timing = *before;
+    const double c_export = tldr_app_cpu_s();
     if (!res->solved) return tldr_error_set(err, TLDR_ERR_INVALID, "results: nothing to write (not solved)");
     tldr_report r = {.task = t, .result = res};
     tldr_export_plan *plan = NULL;
@@ -60,19 +63,21 @@ tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_resul
             outcome->budget = *tldr_export_table_budget(table);
         }
         if (st == TLDR_OK && want->verify) {
-            const double c0 = cpu_s();
+            const double c0 = tldr_app_cpu_s();
+            outcome->timing.export_cpu_s = c0 - c_export;
             st = tldr_verification_create(&v, t, r.schedule, table, &want->simulate, err);
             if (st == TLDR_OK) st = tldr_verification_run(v, err);
             if (st == TLDR_OK) {
                 r.sim = tldr_verification_sim(v);
                 outcome->verified_run = 1;
                 outcome->verification = *tldr_sim_get_verification(r.sim);
-                outcome->verify_cpu_s = cpu_s() - c0;
+                outcome->timing.verify_cpu_s = tldr_app_cpu_s() - c0;
             }
         }
     }
-    r.verify_cpu_s = outcome->verify_cpu_s;
-    r.process_cpu_s = cpu_s();
+    outcome->timing.process_cpu_s = tldr_app_cpu_s();
+    if (!outcome->verified_run) outcome->timing.export_cpu_s = outcome->timing.process_cpu_s - c_export;
+    r.timing = outcome->timing;
     if (st == TLDR_OK) st = write_set(&r, dir, want, err);
     tldr_verification_free(v);
     tldr_export_table_free(table);

@@ -4,6 +4,7 @@
 
 #include "export/export.h"
 #include "pipeline/pipeline.h"
+#include "report/report.h"
 #include "sim/sim.h"
 
 /* What a rod task's results include besides the schedule, and how. */
@@ -22,13 +23,18 @@ typedef struct tldr_app_outcome {
     int exported, verified_run;
     tldr_export_budget budget;
     tldr_sim_verification verification;
-    double verify_cpu_s;
+    tldr_run_timing timing; /* the caller's parts, with the schedule, firmware table, verification and process added */
 } tldr_app_outcome;
+
+/* The process's CPU time so far [s] (clock(): user and system, from the process's start). */
+double tldr_app_cpu_s(void);
 
 /* Every applicable writer of src/report/writers.c into dir as one result set. For rod tasks the firmware table is
  * built first (a quantisation budget beyond its bounds fails the whole write, TLDR_ERR_INFEASIBLE) and, with
- * want->verify, replayed through the plant; a failed verdict is a result, not an error. */
+ * want->verify, replayed through the plant; a failed verdict is a result, not an error. `before` (may be NULL) holds
+ * the CPU times measured before the call (start-up, problem file, task, pipeline); summary.json reports them. */
 tldr_status tldr_app_write_results(const tldr_task *t, const tldr_pipeline_result *res, const char *dir,
-                                   const tldr_app_products *want, tldr_app_outcome *outcome, tldr_error *err);
+                                   const tldr_app_products *want, const tldr_run_timing *before,
+                                   tldr_app_outcome *outcome, tldr_error *err);
 
 #endif

@@ -58,8 +58,21 @@ static void print_outcome(FILE *out, const tldr_task *t, const tldr_pipeline_res
             exported ? ", firmware setpoints" : "");
 }
 
+/* --timing: every part of the run, the result files' writing included (summary.json has them up to it). */
+static void print_timing(FILE *out, const tldr_pipeline_result *res, const tldr_run_timing *rt, double write_cpu_s)
+{
+    const tldr_solver_timing *tm = &res->record.timing;
+    fprintf(out, "timing (CPU s): start-up %.4f (exec, shared libraries), problem file %.4f, task %.4f, Ipopt %.4f "
+                 "(of which our callbacks %.4f), rest of the pipeline %.4f (transcriptions, guesses, checks between "
+                 "the points), schedule and firmware table %.4f, verification %.4f, result files %.4f; process %.4f\n",
+            rt->startup_cpu_s, rt->load_cpu_s, rt->task_cpu_s, tm->solve_cpu_s, tm->callbacks_cpu_s,
+            fmax(0.0, rt->pipeline_cpu_s - tm->solve_cpu_s), rt->export_cpu_s, rt->verify_cpu_s, write_cpu_s,
+            rt->process_cpu_s + write_cpu_s);
+}
+
 tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, tldr_error *err)
 {
+    tldr_run_timing timing = {.startup_cpu_s = tldr_app_cpu_s()};
     tldr_problem p;
     tldr_status st = tldr_problem_load(path, &p, err);
     if (st != TLDR_OK) return st;
@@ -74,9 +87,11 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     tldr_ipopt_option ipopt[TLDR_MAX_IPOPT_OPTIONS];
     int n_ipopt = 0;
     if ((st = tldr_app_ipopt_options(&p, ipopt, &n_ipopt, err)) != TLDR_OK) return st;
+    timing.load_cpu_s = tldr_app_cpu_s() - timing.startup_cpu_s;
 
     tldr_task *t = NULL;
     if ((st = tldr_task_build(&t, &p, err)) != TLDR_OK) return st;
+    timing.task_cpu_s = tldr_app_cpu_s() - timing.startup_cpu_s - timing.load_cpu_s;
     tldr_app_monitor mon;
     tldr_app_monitor_begin(&mon, t->info.name, log, !(opt && opt->progress));
     tldr_pipeline_settings ps;
@@ -87,7 +102,9 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     ps.ipopt_options = ipopt;
     ps.n_ipopt_options = n_ipopt;
     tldr_pipeline_result res;
+    const double c_pipeline = tldr_app_cpu_s();
     st = tldr_pipeline_run(t, &ps, &res, err);
+    timing.pipeline_cpu_s = tldr_app_cpu_s() - c_pipeline;
     /* a signal that came after the last iteration (checking, verifying): stop before anything is written */
     if (st == TLDR_OK) st = tldr_app_monitor_check(&mon, "after the solve", err);
     tldr_app_monitor_clear(&mon);
@@ -101,7 +118,8 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
     want.stop_ctx = &mon;
     if (st == TLDR_OK) st = tldr_app_sim_settings(&p, &want.simulate, NULL, err);
     tldr_app_outcome outcome;
-    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &want, &outcome, err);
+    if (st == TLDR_OK) st = tldr_app_write_results(t, &res, dir, &want, &timing, &outcome, err);
+    const double write_cpu_s = tldr_app_cpu_s() - outcome.timing.process_cpu_s;
     if (st == TLDR_OK) {
         if (log && res.record.last.outcome == TLDR_SOLVED_ACCEPTABLE)
             fprintf(log, "tldropt: warning: %s: converged only to the acceptable tolerance\n", t->info.name);
@@ -109,8 +127,9 @@ tldr_status tldr_app_solve(const char *path, const tldr_app_solve_options *opt, 
         print_outcome(out, t, &res, dir, outcome.exported);
         if (out && outcome.exported) tldr_export_budget_print(&outcome.budget, out, "export: ");
         if (out && outcome.verified_run)
-            fprintf(out, "verification (replay through the plant, %.2f s CPU): %s\n", outcome.verify_cpu_s,
+            fprintf(out, "verification (replay through the plant, %.2f s CPU): %s\n", outcome.timing.verify_cpu_s,
                     outcome.verification.verdict);
+        if (out && opt->timing) print_timing(out, &res, &outcome.timing, write_cpu_s);
     } else if (err && st != TLDR_ERR_INTERRUPTED && st != TLDR_ERR_TERMINATED &&
                (res.record.iterations > 0 || res.record.last.ipopt_status != 0)) {
         const size_t n = strlen(err->msg);

@@ -10,13 +10,15 @@ static const char *usage_text =
     "Trajectory optimiser for telescopic-rod spherical robots (TLDR).\n"
     "\n"
     "commands:\n"
-    "  solve FILE [-o DIR] [--progress] [--no-verify]\n"
+    "  solve FILE [-o DIR] [--progress] [--no-verify] [--timing]\n"
     "                 solve the problem in FILE (YAML, SI units; see docs/problem-format.md) and write\n"
     "                 schedule.csv, summary.json and SVG plots into DIR (default results/<name>/); rod\n"
     "                 schedules also get their firmware tables and are replayed through the plant, which\n"
     "                 prints a verdict (--no-verify skips it). On a terminal one updating line on stderr\n"
     "                 shows the homotopy step, refinement pass and iteration; --progress prints one line\n"
-    "                 per Ipopt iteration instead. Ctrl-C (SIGINT) or SIGTERM stops the solve cleanly.\n"
+    "                 per Ipopt iteration instead. --timing prints where the CPU time went (start-up,\n"
+    "                 problem file, Ipopt, our callbacks, verification, writing). Ctrl-C (SIGINT) or\n"
+    "                 SIGTERM stops the solve cleanly.\n"
     "  export FILE [--rate HZ] [--format header,csv,json] [--schedule DIR] [-o DIR]\n"
     "                 the firmware setpoint tables of FILE's stored schedule (DIR/schedule.csv, default\n"
     "                 results/<name>/) into -o DIR (default <schedule dir>/firmware/); see docs/export-format.md\n"
@@ -61,10 +63,10 @@ static int finish(tldr_status st, const tldr_error *err)
 }
 
 /* "FILE [-o DIR] [--progress] ..." style arguments shared by the commands; each command allows some (ALLOW_*). */
-enum { ALLOW_PROGRESS = 1, ALLOW_EXPORT = 2, ALLOW_NO_VERIFY = 4, ALLOW_SIMULATE = 8 };
+enum { ALLOW_PROGRESS = 1, ALLOW_EXPORT = 2, ALLOW_NO_VERIFY = 4, ALLOW_SIMULATE = 8, ALLOW_TIMING = 16 };
 typedef struct cmd_args {
     const char *file, *outdir, *schedule, *rate, *format, *spread, *samples, *seed, *jobs;
-    int progress, no_verify;
+    int progress, no_verify, timing;
 } cmd_args;
 
 static int parse_args(int argc, char **argv, int want_file, int allow, cmd_args *a)
@@ -87,6 +89,8 @@ static int parse_args(int argc, char **argv, int want_file, int allow, cmd_args 
             a->progress = 1;
         } else if ((allow & ALLOW_NO_VERIFY) && strcmp(argv[i], "--no-verify") == 0) {
             a->no_verify = 1;
+        } else if ((allow & ALLOW_TIMING) && strcmp(argv[i], "--timing") == 0) {
+            a->timing = 1;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             return usage_error("unknown option '%s'", argv[i]);
         } else if (want_file && !a->file) {
@@ -112,10 +116,10 @@ static int cmd_check(int argc, char **argv)
 static int cmd_solve(int argc, char **argv)
 {
     cmd_args a;
-    int rc = parse_args(argc, argv, 1, ALLOW_PROGRESS | ALLOW_NO_VERIFY, &a);
+    int rc = parse_args(argc, argv, 1, ALLOW_PROGRESS | ALLOW_NO_VERIFY | ALLOW_TIMING, &a);
     if (rc) return rc;
     tldr_error err = {0};
-    const tldr_app_solve_options opt = {a.outdir, a.progress, a.no_verify, stdout, stderr};
+    const tldr_app_solve_options opt = {a.outdir, a.progress, a.no_verify, a.timing, stdout, stderr};
     return finish(tldr_app_solve(a.file, &opt, &err), &err);
 }
 

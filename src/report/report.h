@@ -12,6 +12,18 @@
 #include "schedule/schedule.h"
 #include "sim/sim.h"
 
+/* Where a solve command's CPU time went besides Ipopt [s], as the app measured it (process CPU, clock()); 0 where
+ * not measured. The pipeline's own record has the Ipopt solves and our callbacks within them. */
+typedef struct tldr_run_timing {
+    double startup_cpu_s;  /* from the process's start to the command: exec, loading the shared libraries */
+    double load_cpu_s;     /* reading and checking the problem file and its Ipopt options */
+    double task_cpu_s;     /* building the task: models, pre-solve feasibility checks */
+    double pipeline_cpu_s; /* the whole pipeline: its Ipopt solves, transcriptions, guesses, checks between points */
+    double export_cpu_s;   /* the schedule's columns and the firmware table */
+    double verify_cpu_s;   /* the verification replay */
+    double process_cpu_s;  /* the process's CPU time when the result files are written, 0: not given */
+} tldr_run_timing;
+
 /* What the writers see. */
 typedef struct tldr_report {
     const tldr_task *task;
@@ -20,8 +32,7 @@ typedef struct tldr_report {
     const tldr_export_table *exported;  /* the firmware setpoint table, or NULL (not exported) */
     const tldr_sim *sim;                /* the verification's replay, or NULL (not verified) */
     unsigned export_formats;            /* TLDR_EXPORT_FORMAT_* bits to write */
-    double process_cpu_s;               /* the process's CPU time when the files are written [s], 0: not given */
-    double verify_cpu_s;                /* of which the verification replay [s] */
+    tldr_run_timing timing;             /* CPU time outside Ipopt, up to writing the files */
 } tldr_report;
 
 typedef struct tldr_writer {

@@ -180,26 +180,35 @@ static void write_rods(FILE *f, const tldr_report *r, tldr_error *err)
     fprintf(f, "\n  ]");
 }
 
+/* One "name": seconds member of the timing object. */
+static void timing_member(FILE *f, const char *name, double seconds)
+{
+    fprintf(f, ", \"%s\": ", name);
+    tldr_json_number(f, seconds);
+}
+
 /* Where the CPU time went: every Ipopt solve of the run (homotopy, refinement, warm task, failed attempts), of it
- * our NLP callbacks and Ipopt's own work (linear algebra), the verification replay, and the rest of the process
- * (loading, checks, building the task, writing results) up to the moment the files are written. */
+ * our NLP callbacks and Ipopt's own work (linear algebra), the verification replay, and the rest of the process up
+ * to the moment the files are written (tool_cpu_s), split into its parts: the process's start-up (exec and the
+ * shared libraries), the problem file, the task, the pipeline besides its solves, the schedule and firmware table. */
 static void write_timing(FILE *f, const tldr_report *r)
 {
     const tldr_solver_timing *tm = &r->result->record.timing;
+    const tldr_run_timing *rt = &r->timing;
     key(f, "timing");
     fprintf(f, "{\"solve_cpu_s\": ");
     tldr_json_number(f, tm->solve_cpu_s);
-    fprintf(f, ", \"callbacks_cpu_s\": ");
-    tldr_json_number(f, tm->callbacks_cpu_s);
-    fprintf(f, ", \"ipopt_cpu_s\": ");
-    tldr_json_number(f, tm->solve_cpu_s - tm->callbacks_cpu_s);
-    fprintf(f, ", \"verification_cpu_s\": ");
-    tldr_json_number(f, r->verify_cpu_s);
-    if (r->process_cpu_s > 0) {
-        fprintf(f, ", \"process_cpu_s\": ");
-        tldr_json_number(f, r->process_cpu_s);
-        fprintf(f, ", \"tool_cpu_s\": ");
-        tldr_json_number(f, fmax(0.0, r->process_cpu_s - tm->solve_cpu_s - r->verify_cpu_s));
+    timing_member(f, "callbacks_cpu_s", tm->callbacks_cpu_s);
+    timing_member(f, "ipopt_cpu_s", tm->solve_cpu_s - tm->callbacks_cpu_s);
+    timing_member(f, "verification_cpu_s", rt->verify_cpu_s);
+    if (rt->process_cpu_s > 0) {
+        timing_member(f, "process_cpu_s", rt->process_cpu_s);
+        timing_member(f, "tool_cpu_s", fmax(0.0, rt->process_cpu_s - tm->solve_cpu_s - rt->verify_cpu_s));
+        timing_member(f, "startup_cpu_s", rt->startup_cpu_s);
+        timing_member(f, "load_cpu_s", rt->load_cpu_s);
+        timing_member(f, "task_cpu_s", rt->task_cpu_s);
+        timing_member(f, "pipeline_other_cpu_s", fmax(0.0, rt->pipeline_cpu_s - tm->solve_cpu_s));
+        timing_member(f, "export_cpu_s", rt->export_cpu_s);
     }
     fprintf(f, ", \"evaluations\": {\"f\": %d, \"grad_f\": %d, \"g\": %d, \"jac_g\": %d, \"hess\": %d}}",
             tm->f_evals, tm->grad_f_evals, tm->g_evals, tm->jac_g_evals, tm->hess_evals);

@@ -95,6 +95,23 @@ grep -q '"constraint_margins"' "$tmp/lev/summary.json" && grep -q '"contacts_s"'
 ok $? "summary.json has constraint margins and per-rod contact intervals"
 if grep -q '"solve_seconds"' "$tmp/lev/reference.json"; then ok 1 "reference.json has no timings"; else ok 0 "reference.json has no timings"; fi
 
+# Where the CPU time went: summary.json's timing parts are each >= 0 and add up to no more than the process's CPU
+# time; --timing prints them with the result files' writing, which summary.json (written by it) cannot hold.
+/usr/bin/python3 - "$tmp/lev/summary.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))["timing"]
+parts = ["startup_cpu_s", "load_cpu_s", "task_cpu_s", "solve_cpu_s", "pipeline_other_cpu_s", "export_cpu_s",
+         "verification_cpu_s"]
+assert all(t[k] >= 0 for k in parts + ["callbacks_cpu_s", "tool_cpu_s"]), t
+assert t["solve_cpu_s"] > 0 and t["verification_cpu_s"] > 0 and t["export_cpu_s"] > 0 and t["startup_cpu_s"] > 0, t
+assert sum(t[k] for k in parts) <= t["process_cpu_s"] + 1e-3, t
+assert abs(t["tool_cpu_s"] - (t["process_cpu_s"] - t["solve_cpu_s"] - t["verification_cpu_s"])) < 1e-6, t
+PY
+ok $? "summary.json timing: start-up, problem file, task, solves, rest of the pipeline, export, verification"
+"$exe" solve "$root/problems/roll-ideal.yaml" -o "$tmp/timed" --timing >"$tmp/timed.out" 2>&1; rc=$?
+grep -q "^timing (CPU s): start-up [0-9.]* .*Ipopt [0-9.]* (of which our callbacks [0-9.]*).*result files [0-9.]*; process [0-9.]*$" "$tmp/timed.out"
+ok $(( rc != 0 || $? != 0 )) "solve --timing prints the split of the process's CPU time (exit $rc)"
+
 # Between the points: every quantity above refine_tol is named (the CLI's lines) and summary.json lists the violated
 # quantities worst first. leverage.yaml unrefined has three above 5e-5 (clear_9, eom_theta on both sides) and more than
 # 12 above 1e-8 (rod extensions and speeds, 5e-8 to 9e-8 beyond their bounds).
