@@ -21,6 +21,7 @@ tldr_status tldr_app_export(const char *path, const tldr_app_export_options *opt
         if (opt && opt->rate) {
             char *end;
             es.rate_hz = strtod(opt->rate, &end);
+            es.raise_rate = 0; /* --rate: exactly that rate, or the refusal that says which would do */
             if (end == opt->rate || *end)
                 st = tldr_error_set(err, TLDR_ERR_INPUT, "--rate: not a number of Hz: '%s'", opt->rate);
         }

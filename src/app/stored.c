@@ -18,6 +18,7 @@ void tldr_app_export_settings(const tldr_problem *p, tldr_export_settings *es)
     es->velocity_bound_mps = p->export_.velocity_bound_mps;
     es->force_bound_N = p->export_.force_bound_N;
     es->check_points = p->export_.check_points;
+    es->raise_rate = !p->export_.rate_given; /* a default rate is ours to raise; a given one is the user's */
 }
 
 tldr_status tldr_app_sim_settings(const tldr_problem *p, tldr_sim_settings *s, tldr_sim_spread_settings *spread,

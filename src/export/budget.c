@@ -98,6 +98,7 @@ tldr_status tldr_export_measure(tldr_export_table *t, const tldr_export_source *
     b->duration_us = p->duration_us;
     b->crc32 = p->crc32;
     b->rate_hz = 1e6 / p->tick_us;
+    b->requested_rate_hz = t->settings.rate_hz;
     b->payload_bytes = tldr_export_payload_bytes(p);
     b->extension_bound_um = t->settings.extension_bound_m * 1e6;
     b->velocity_bound_mmps = t->settings.velocity_bound_mps * 1e3;
@@ -202,23 +203,43 @@ typedef struct excess {
     int rod;
 } excess;
 
-tldr_status tldr_export_judge(const tldr_export_table *t, const tldr_export_source *src, tldr_error *err)
+/* The three deviations of b, the worst ratio to its bound first. */
+static void excesses(const tldr_export_budget *b, excess x[3])
 {
-    const tldr_export_budget *b = &t->budget;
-    if (tldr_export_budget_met(b)) return TLDR_OK;
-    excess x[3] = {
-        {"extension", "mm", b->extension_max_um, b->extension_bound_um, 1e-3, b->extension_t_s, b->extension_rod},
-        {"velocity", "mm/s", b->velocity_max_mmps, b->velocity_bound_mmps, 1.0, b->velocity_t_s, b->velocity_rod},
-        {"force", "N", b->force_max_N, b->force_bound_N, 1.0, b->force_t_s, b->force_rod},
-    };
+    x[0] = (excess){"extension", "mm", b->extension_max_um, b->extension_bound_um, 1e-3, b->extension_t_s,
+                    b->extension_rod};
+    x[1] = (excess){"velocity", "mm/s", b->velocity_max_mmps, b->velocity_bound_mmps, 1.0, b->velocity_t_s,
+                    b->velocity_rod};
+    x[2] = (excess){"force", "N", b->force_max_N, b->force_bound_N, 1.0, b->force_t_s, b->force_rod};
     for (int i = 1; i < 3; i++) /* worst ratio first */
         for (int j = i; j > 0 && x[j].dev / x[j].bound > x[j - 1].dev / x[j - 1].bound; j--) {
             excess tmp = x[j];
             x[j] = x[j - 1];
             x[j - 1] = tmp;
         }
+}
+
+void tldr_export_budget_excess(const tldr_export_budget *b, char *buf, size_t n)
+{
+    excess x[3];
+    excesses(b, x);
+    if (n == 0) return;
+    buf[0] = '\0';
+    if (x[0].dev > x[0].bound)
+        snprintf(buf, n, "rod %d %s %.3g %s against %.3g %s at t = %.6g s", x[0].rod, x[0].what,
+                 x[0].dev * x[0].scale, x[0].unit, x[0].bound * x[0].scale, x[0].unit, x[0].t_s);
+}
+
+tldr_status tldr_export_judge(const tldr_export_table *t, const tldr_export_source *src, double *lowest_hz,
+                              tldr_error *err)
+{
+    const tldr_export_budget *b = &t->budget;
+    if (tldr_export_budget_met(b)) return TLDR_OK;
+    excess x[3];
+    excesses(b, x);
     double rate = lowest_rate(t, src, err);
     if (rate < 0.0) return err ? err->code : TLDR_ERR_NUMERIC;
+    if (lowest_hz) *lowest_hz = rate;
     char msg[TLDR_ERROR_MSG_LEN];
     int k = snprintf(msg, sizeof msg, "export: rate %g Hz: rod %d %s deviates %.3g %s from the plan at t = %.6g s "
                      "(bound %.3g %s)", b->rate_hz, x[0].rod, x[0].what, x[0].dev * x[0].scale, x[0].unit,
@@ -245,6 +266,9 @@ tldr_status tldr_export_judge(const tldr_export_table *t, const tldr_export_sour
 void tldr_export_budget_print(const tldr_export_budget *b, FILE *f, const char *prefix)
 {
     if (!prefix) prefix = "";
+    if (b->raised_because[0])
+        fprintf(f, "%srate raised from %g Hz, which misses a bound (%s), to %g Hz, the lowest that meets every bound "
+                "(export.rate fixes a rate)\n", prefix, b->requested_rate_hz, b->raised_because, b->rate_hz);
     fprintf(f, "%stable: %d rods, %d samples at %g Hz (tick %u us), %d events (%d of them plan knots), %zu bytes, "
             "CRC-32 0x%08x\n", prefix, b->rods, b->samples, b->rate_hz, (unsigned)b->tick_us, b->events, b->knots,
             b->payload_bytes, (unsigned)b->crc32);
@@ -270,6 +294,7 @@ void tldr_export_budget_write_json(const tldr_export_budget *b, FILE *f, int ind
     const int in = indent + 2;
     fputs("{\n", f);
     key_num(f, in, "rate_hz", b->rate_hz, 1);
+    key_num(f, in, "requested_rate_hz", b->requested_rate_hz, 1);
     key_num(f, in, "tick_us", b->tick_us, 1);
     key_num(f, in, "samples", b->samples, 1);
     key_num(f, in, "events", b->events, 1);

@@ -420,7 +420,25 @@ tldr_status tldr_export_build(tldr_export_table **table, const tldr_export_sourc
 {
     tldr_status st = tldr_export_build_adaptive(table, src, settings, err);
     if (st != TLDR_OK) return st;
-    st = tldr_export_judge(*table, src, err);
+    double lowest_hz = 0.0;
+    st = tldr_export_judge(*table, src, &lowest_hz, err);
+    if (st == TLDR_ERR_INFEASIBLE && settings->raise_rate && lowest_hz > 0.0) {
+        /* the requested rate was a default: build at the lowest one that meets every bound, and say why */
+        char because[sizeof (*table)->budget.raised_because];
+        tldr_export_budget_excess(&(*table)->budget, because, sizeof because);
+        tldr_export_table_free(*table);
+        *table = NULL;
+        tldr_export_settings raised = *settings;
+        raised.rate_hz = lowest_hz;
+        raised.raise_rate = 0;
+        st = tldr_export_build_adaptive(table, src, &raised, err);
+        if (st != TLDR_OK) return st;
+        st = tldr_export_judge(*table, src, NULL, err);
+        if (st == TLDR_OK) {
+            (*table)->budget.requested_rate_hz = settings->rate_hz;
+            snprintf((*table)->budget.raised_because, sizeof because, "%s", because);
+        }
+    }
     if (st != TLDR_OK) {
         tldr_export_table_free(*table);
         *table = NULL;

@@ -74,6 +74,9 @@ typedef struct tldr_export_settings {
     double velocity_bound_mps; /* velocity_bound: the same for the velocity feed-forward, > 0 */
     double force_bound_N;      /* force_bound: the same for the force feed-forward, > 0 */
     int check_points;          /* check_points: comparison times per knot interval, 1 .. 1000 */
+    int raise_rate;            /* 1: a table at rate_hz that misses a bound is built instead at the lowest candidate
+                                * rate above it that meets every bound (a rate the user did not choose: the problem
+                                * file's default); 0 (default): refused */
 } tldr_export_settings;
 
 void tldr_export_settings_default(tldr_export_settings *s);
@@ -96,6 +99,8 @@ typedef struct tldr_export_budget {
     int knots;                 /* plan knots among the events */
     uint32_t tick_us, duration_us, crc32;
     double rate_hz;            /* 1e6 / tick_us: the rate the table really has */
+    double requested_rate_hz;  /* the settings' rate; below rate_hz when raise_rate raised it */
+    char raised_because[160];  /* why it was raised: the first bound the requested rate missed ("" when not) */
     size_t payload_bytes;      /* bytes of the arrays (what the table costs in flash, names excluded) */
     /* the comparison: player output at `points` microsecond times against the plan there */
     int points;
@@ -126,7 +131,8 @@ typedef struct tldr_export_table tldr_export_table; /* opaque; owns its arrays *
  * Errors (*table = NULL): TLDR_ERR_INPUT bad settings or source description (naming the setting or field);
  * TLDR_ERR_INFEASIBLE a deviation beyond its bound (message with rod, quantity, deviation, bound, time and the
  * lowest rate that meets every bound, measured) or a plan value outside the table's range; errors of src->eval
- * are passed on with the time prefixed. */
+ * are passed on with the time prefixed. With settings->raise_rate a deviation beyond its bound builds the table at
+ * that lowest rate instead (budget: requested_rate_hz, raised_because), and is refused only when no rate helps. */
 tldr_status tldr_export_build(tldr_export_table **table, const tldr_export_source *src,
                               const tldr_export_settings *settings, tldr_error *err);
 

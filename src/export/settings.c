@@ -11,6 +11,7 @@ void tldr_export_settings_default(tldr_export_settings *s)
     s->velocity_bound_mps = TLDR_EXPORT_DEFAULT_VELOCITY_BOUND_MPS;
     s->force_bound_N = TLDR_EXPORT_DEFAULT_FORCE_BOUND_N;
     s->check_points = TLDR_EXPORT_DEFAULT_CHECK_POINTS;
+    s->raise_rate = 0;
 }
 
 static tldr_status check_bound(double v, const char *key, const char *unit, tldr_error *err)

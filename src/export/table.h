@@ -59,8 +59,12 @@ tldr_status tldr_export_build_adaptive(tldr_export_table **table, const tldr_exp
 int tldr_export_budget_met(const tldr_export_budget *b);
 
 /* TLDR_ERR_INFEASIBLE with the numbers when t's budget exceeds a bound (after searching the lowest rate that
- * meets every bound, for the message); TLDR_OK otherwise. */
-tldr_status tldr_export_judge(const tldr_export_table *t, const tldr_export_source *src, tldr_error *err);
+ * meets every bound, for the message, and into *lowest_hz when not NULL: 0 when none does); TLDR_OK otherwise. */
+tldr_status tldr_export_judge(const tldr_export_table *t, const tldr_export_source *src, double *lowest_hz,
+                              tldr_error *err);
+
+/* The first bound b misses, e.g. "rod 3 extension 0.0507 mm against 0.05 mm", into buf ("" when none). */
+void tldr_export_budget_excess(const tldr_export_budget *b, char *buf, size_t n);
 
 /* Bytes of the payload arrays. */
 size_t tldr_export_payload_bytes(const tldr_player_table *p);

@@ -217,6 +217,8 @@ typedef struct tldr_problem {
     struct {
         int enabled;              /* export.enabled, default true */
         double rate_hz;           /* export.rate [Hz], 1 .. 100000, default 200 */
+        int rate_given;           /* 1: export.rate given (that rate or a refusal); 0: the default, raised to the lowest
+                                   * rate that meets every bound when 200 Hz does not */
         unsigned formats;         /* export.formats: bits TLDR_PROBLEM_EXPORT_* (header 1, csv 2, json 4), default all */
         double extension_bound_m; /* export.extension_bound [m], player vs plan, default 5e-5 */
         double velocity_bound_mps; /* export.velocity_bound [m/s], default 1e-3 */

@@ -66,7 +66,10 @@ tldr_status tldr_problem_load_export(const pv_ctx *c, const yt_node *key, const 
         const yt_node *kn = map->items[2 * i], *v = map->items[2 * i + 1];
         switch (k) {
         case 0: TRY(pv_bool(c, kn, v, path, &p->export_.enabled)); break;
-        case 1: TRY(pv_ranged(c, kn, v, path, &range_rate, &p->export_.rate_hz)); break;
+        case 1:
+            TRY(pv_ranged(c, kn, v, path, &range_rate, &p->export_.rate_hz));
+            p->export_.rate_given = 1;
+            break;
         case 2: TRY(load_formats(c, kn, v, p)); break;
         case 3: TRY(pv_ranged(c, kn, v, path, &range_extension_bound, &p->export_.extension_bound_m)); break;
         case 4: TRY(pv_ranged(c, kn, v, path, &range_velocity_bound, &p->export_.velocity_bound_mps)); break;

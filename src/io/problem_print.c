@@ -220,7 +220,11 @@ void tldr_problem_print(FILE *out, const tldr_problem *p)
               "implicit: start from the scheduled solution?");
         fputs("export:\n", out);
         entry(out, 2, 0, "enabled", p->export_.enabled ? "true" : "false", "firmware setpoint tables beside the schedule");
-        number_entry(out, 2, 0, "rate", p->export_.rate_hz, "Hz");
+        if (p->export_.rate_given)
+            number_entry(out, 2, 0, "rate", p->export_.rate_hz, "Hz");
+        else
+            number_entry(out, 2, 1, "rate", p->export_.rate_hz, "Hz, default: raised to the lowest rate that meets "
+                         "every bound when it does not");
         char formats[64] = "[";
         static const char *const names[] = {"header", "csv", "json"};
         for (unsigned k = 0, n = 0; k < 3; k++)

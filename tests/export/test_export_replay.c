@@ -258,12 +258,35 @@ static void test_low_rate(void)
     tap_ok(st == TLDR_ERR_INFEASIBLE, "fast plan at half of it (%g Hz): refused", suggested / 2.0);
     tldr_export_table_free(t);
 
+    /* a rate the user did not choose (raise_rate): built at the rate the refusal would suggest, saying why */
+    tldr_export_settings_default(&set);
+    set.rate_hz = 20;
+    set.raise_rate = 1;
+    st = tldr_export_build(&t, &src, &set, &err);
+    const tldr_export_budget *b = st == TLDR_OK ? tldr_export_table_budget(t) : NULL;
+    tap_ok(b && b->rate_hz == suggested && b->requested_rate_hz == 20.0 && strstr(b->raised_because, "rod ") &&
+               strstr(b->raised_because, " against ") && b->extension_max_um <= b->extension_bound_um &&
+               b->velocity_max_mmps <= b->velocity_bound_mmps && b->force_max_N <= b->force_bound_N,
+           "fast plan at a default 20 Hz: built at %g Hz (requested %g Hz) because %s", b ? b->rate_hz : 0.0,
+           b ? b->requested_rate_hz : 0.0, b ? b->raised_because : err.msg);
+    tldr_export_table_free(t);
+    set.rate_hz = suggested;
+    st = tldr_export_build(&t, &src, &set, &err);
+    b = st == TLDR_OK ? tldr_export_table_budget(t) : NULL;
+    tap_ok(b && b->rate_hz == suggested && b->requested_rate_hz == suggested && !b->raised_because[0],
+           "a default rate that meets every bound is kept (%g Hz)", suggested);
+    tldr_export_table_free(t);
+
     tldr_export_settings_default(&set);
     set.extension_bound_m = 1e-7; /* below the 1 um resolution */
     set.check_points = 2;         /* the search probes up to 100 kHz: keep it cheap */
     st = tldr_export_build(&t, &src, &set, &err);
     tap_ok(st == TLDR_ERR_INFEASIBLE && strstr(err.msg, "no rate up to 100000 Hz"),
            "a bound below the resolution: refused, no rate helps: %s", err.msg);
+    set.raise_rate = 1;
+    st = tldr_export_build(&t, &src, &set, &err);
+    tap_ok(st == TLDR_ERR_INFEASIBLE && !t && strstr(err.msg, "no rate up to 100000 Hz"),
+           "the same with a default rate: still refused, no rate to raise it to");
 }
 
 static void expect_input(tldr_status st, const tldr_error *err, const char *needle, const char *what)

@@ -25,6 +25,8 @@ static const char *first_difference(const tldr_problem *a, const tldr_problem *b
     if (a->objective != b->objective) return "objective";
     if (!same_double(a->horizon_s, b->horizon_s)) return "horizon";
     if (a->horizon_given != b->horizon_given) return "horizon_given";
+    if (!same_double(a->export_.rate_hz, b->export_.rate_hz)) return "export.rate";
+    if (a->export_.rate_given != b->export_.rate_given) return "export.rate_given";
     if (a->transcription.method != b->transcription.method) return "transcription.method";
     if (a->transcription.intervals != b->transcription.intervals) return "transcription.intervals";
     if (a->transcription.refine_tol != b->transcription.refine_tol) return "transcription.refine_tol";
@@ -225,6 +227,19 @@ static void check_shipped(const char *problems)
                    p.robot.radius_m == 0.4 && p.robot.mass_kg == 25.0 && p.robot.inertia_kgm2 == 1.6,
                "problems/roll-effort.yaml: min_effort, horizon 4 s, same robot");
         check_round_trip("roll-effort.yaml", &p);
+    }
+    /* export.rate: the default (ours to raise when it misses a bound) is printed as a comment, a given rate as a key */
+    if (load(problems, "obstacle.yaml", &p)) {
+        char *text = print_to_string(&p);
+        tap_ok(p.export_.rate_hz == 200.0 && !p.export_.rate_given && text && strstr(text, "\n  # rate: 200 ") &&
+                   !strstr(text, "\n  rate: "),
+               "obstacle.yaml: export.rate not given, printed as the default 200 Hz in a comment");
+        free(text);
+        p.export_.rate_given = 1;
+        text = print_to_string(&p);
+        tap_ok(text && strstr(text, "\n  rate: 200 "), "a given export.rate is printed as a key");
+        free(text);
+        check_round_trip("obstacle.yaml with export.rate given", &p);
     }
 }
 
