@@ -55,10 +55,13 @@ typedef struct tldr_solver_settings {
     double mu_init;         /* barrier parameter of a cold start (primal guess only), default 0 = Ipopt's 0.1; a small
                              * value keeps a good primal guess (e.g. a solution on a coarser mesh) near the boundary
                              * where it already is */
-    /* MUMPS ordering, default 3 (SCOTCH's nested dissection, run single-threaded: the solve sets
-     * SCOTCH_PTHREAD_NUMBER=1, since SCOTCH's threads make the ordering differ from run to run). On the shipped rod
-     * problems its fewer, larger fronts factorise in half the time of AMD's (0) many small ones although they hold
-     * 3x the entries (docs/ocp.md section 5c). Ipopt's default (7, automatic) picks SCOTCH only on larger systems. */
+    /* MUMPS ordering, default 3 (SCOTCH's nested dissection, run single-threaded and with its random generator
+     * reset before every solve: the solve sets SCOTCH_PTHREAD_NUMBER=1 and calls SCOTCH_randomReset, since SCOTCH's
+     * threads, and a generator running on from the last ordering, make the ordering differ from run to run). On the
+     * shipped rod problems its fewer, larger fronts factorise in half the time of AMD's (0) many small ones although
+     * they hold 3x the entries; its fill grows faster with the mesh, and on the 10-rod roll at 160 intervals AMD
+     * factorises faster (docs/ocp.md section 5c). Ipopt's default (7, automatic) picks SCOTCH only on larger
+     * systems. */
     int mumps_pivot_order;
     /* MUMPS workspace head-room in percent, default 100 (Ipopt's 1000 makes MUMPS clear a 10x workspace at every
      * factorisation, which dominated the rod problems' run time; Ipopt still grows it when MUMPS asks). */
