@@ -67,7 +67,7 @@ void tldr_solver_settings_default(tldr_solver_settings *s)
     s->print_level = 0;
     s->derivative_test_tol = 1e-5;
     s->warm_mu_init = 1e-4;
-    s->mumps_pivot_order = TLDR_MUMPS_ORDER_BY_SIZE;
+    s->mumps_pivot_order = 3;
     s->mumps_mem_percent = 100;
     s->mumps_permuting_scaling = 0;
     s->mumps_scaling = 8;
@@ -236,29 +236,14 @@ static int set_extra_options(IpoptProblem p, const tldr_solver_settings *s, cons
     return 1;
 }
 
-int tldr_solver_kkt_rows(const tldr_nlp *nlp)
-{
-    int rows = nlp->m;
-    for (int i = 0; i < nlp->n; i++) rows += !(nlp->x_lo[i] == nlp->x_hi[i]);
-    for (int i = 0; i < nlp->m; i++) rows += !(nlp->g_lo[i] == nlp->g_hi[i]);
-    return rows;
-}
-
-int tldr_solver_pivot_order(const tldr_solver_settings *s, const tldr_nlp *nlp)
-{
-    if (s->mumps_pivot_order != TLDR_MUMPS_ORDER_BY_SIZE) return s->mumps_pivot_order;
-    return tldr_solver_kkt_rows(nlp) <= TLDR_SCOTCH_MAX_KKT_ROWS ? 3 : 0;
-}
-
 /* Options that must hold for reproducible results, whatever the user's environment says. */
-static int set_options(IpoptProblem p, const tldr_solver_settings *s, int pivot_order, int has_scaling,
-                       const char *deriv_file)
+static int set_options(IpoptProblem p, const tldr_solver_settings *s, int has_scaling, const char *deriv_file)
 {
     int ok = 1;
     ok &= AddIpoptStrOption(p, "option_file_name", ""); /* an ipopt.opt in the cwd must not change results */
     ok &= AddIpoptStrOption(p, "sb", "yes");
     ok &= AddIpoptStrOption(p, "linear_solver", "mumps");
-    ok &= AddIpoptIntOption(p, "mumps_pivot_order", pivot_order);
+    ok &= AddIpoptIntOption(p, "mumps_pivot_order", s->mumps_pivot_order);
     ok &= AddIpoptIntOption(p, "mumps_mem_percent", s->mumps_mem_percent);
     ok &= AddIpoptIntOption(p, "mumps_permuting_scaling", s->mumps_permuting_scaling);
     ok &= AddIpoptIntOption(p, "mumps_scaling", s->mumps_scaling);
@@ -387,7 +372,7 @@ tldr_status tldr_solver_solve(const tldr_nlp *nlp, const tldr_solver_settings *s
         }
         close(fd);
     }
-    if (!set_options(p, s, tldr_solver_pivot_order(s, nlp), has_scaling, s->derivative_test ? deriv_path : NULL)) {
+    if (!set_options(p, s, has_scaling, s->derivative_test ? deriv_path : NULL)) {
         if (s->derivative_test) remove(deriv_path);
         FreeIpoptProblem(p);
         free(buf);

@@ -55,14 +55,13 @@ typedef struct tldr_solver_settings {
     double mu_init;         /* barrier parameter of a cold start (primal guess only), default 0 = Ipopt's 0.1; a small
                              * value keeps a good primal guess (e.g. a solution on a coarser mesh) near the boundary
                              * where it already is */
-    /* MUMPS ordering (Ipopt's mumps_pivot_order, ICNTL(7)), default TLDR_MUMPS_ORDER_BY_SIZE: SCOTCH's nested
-     * dissection (3) for a KKT system of at most TLDR_SCOTCH_MAX_KKT_ROWS rows, AMD (0) above. SCOTCH runs
-     * single-threaded with its random generator reset before every solve (the solve sets SCOTCH_PTHREAD_NUMBER=1
-     * and calls SCOTCH_randomReset: its threads, and a generator running on from the last ordering, make the
-     * ordering differ from run to run). On the shipped rod problems its fewer, larger fronts factorise in half the
-     * time of AMD's many small ones although they hold 2.2x the entries; its fill grows faster with the mesh, and
-     * from about 40 000 rows on AMD factorises faster (docs/ocp.md section 5c). Ipopt's default (7, automatic)
-     * picks SCOTCH only on larger systems, the other way round. */
+    /* MUMPS ordering, default 3 (SCOTCH's nested dissection, run single-threaded and with its random generator
+     * reset before every solve: the solve sets SCOTCH_PTHREAD_NUMBER=1 and calls SCOTCH_randomReset, since SCOTCH's
+     * threads, and a generator running on from the last ordering, make the ordering differ from run to run). On the
+     * shipped rod problems its fewer, larger fronts factorise in half the time of AMD's (0) many small ones although
+     * they hold 3x the entries; its fill grows faster with the mesh, and on the 10-rod roll at 160 intervals AMD
+     * factorises faster (docs/ocp.md section 5c). Ipopt's default (7, automatic) picks SCOTCH only on larger
+     * systems. */
     int mumps_pivot_order;
     /* MUMPS workspace head-room in percent, default 100 (Ipopt's 1000 makes MUMPS clear a 10x workspace at every
      * factorisation, which dominated the rod problems' run time; Ipopt still grows it when MUMPS asks). */
@@ -118,17 +117,6 @@ typedef struct tldr_solver_result {
 } tldr_solver_result;
 
 void tldr_solver_settings_default(tldr_solver_settings *s);
-
-/* mumps_pivot_order's default: the ordering chosen from the KKT system's size (above). */
-#define TLDR_MUMPS_ORDER_BY_SIZE (-1)
-#define TLDR_SCOTCH_MAX_KKT_ROWS 40000
-
-/* The rows of the augmented KKT system Ipopt factorises for nlp: its free variables (fixed ones are removed), every
- * constraint row, and a slack per inequality row. */
-int tldr_solver_kkt_rows(const tldr_nlp *nlp);
-
-/* The MUMPS ordering a solve of nlp with settings s uses: s->mumps_pivot_order, or by the KKT system's size. */
-int tldr_solver_pivot_order(const tldr_solver_settings *s, const tldr_nlp *nlp);
 
 /* Solves nlp from x (n, in: start point, out: solution). lambda (m), z_lo, z_hi (n) may be NULL; when given they
  * are used as the starting multipliers if s->warm_start, and receive the final multipliers.

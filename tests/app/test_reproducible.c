@@ -1,5 +1,5 @@
 /* The same problem solved twice gives the same answer to the last bit: problems/leverage.yaml (40 intervals, the
- * KKT system ordered by SCOTCH, the solver's default ordering at that size) solved twice in one process must take the
+ * KKT system ordered by SCOTCH, the solver's default mumps_pivot_order 3) solved twice in one process must take the
  * same iterations to bit-identical states and controls. SCOTCH 7 orders with one thread per core unless
  * SCOTCH_PTHREAD_NUMBER says otherwise, and its threads made four runs of this problem take 113 to 197 iterations;
  * the solver sets one thread before every solve. */

@@ -116,29 +116,5 @@ int main(void)
     st = tldr_solver_solve(&nlp, &s, y, NULL, NULL, NULL, &r, &err);
     tap_ok(st == TLDR_ERR_NOT_CONVERGED && strstr(err.msg, "evaluation refused"),
            "a failing evaluation is reported with its message (%s)", err.msg);
-
-    /* the MUMPS ordering by the KKT system's size: free variables, constraints and a slack per inequality */
-    {
-        enum { N = 20001 };
-        static double lo[N], hi[N], glo[N], ghi[N];
-        for (int i = 0; i < N; i++) {
-            lo[i] = i == 0 ? 1.0 : -1.0; /* x_0 fixed: Ipopt removes it */
-            hi[i] = 1.0;
-            glo[i] = 0.0;
-            ghi[i] = i % 2 ? 0.0 : INFINITY; /* every other row an inequality (10001 of them) */
-        }
-        tldr_nlp big = {.n = N, .m = N, .x_lo = lo, .x_hi = hi, .g_lo = glo, .g_hi = ghi};
-        tldr_solver_settings d;
-        tldr_solver_settings_default(&d);
-        const int rows = tldr_solver_kkt_rows(&big);
-        tap_ok(rows == (N - 1) + N + 10001 && rows > TLDR_SCOTCH_MAX_KKT_ROWS &&
-                   tldr_solver_pivot_order(&d, &big) == 0,
-               "a KKT system of %d rows (> %d) is ordered by AMD", rows, TLDR_SCOTCH_MAX_KKT_ROWS);
-        big.n = big.m = 1000;
-        tap_ok(tldr_solver_kkt_rows(&big) == 999 + 1000 + 500 && tldr_solver_pivot_order(&d, &big) == 3,
-               "one of %d rows by SCOTCH", tldr_solver_kkt_rows(&big));
-        d.mumps_pivot_order = 2;
-        tap_ok(tldr_solver_pivot_order(&d, &big) == 2, "a given ordering is kept");
-    }
     return tap_done();
 }
