@@ -6,8 +6,9 @@
 #include <string.h>
 
 #include "core/constants.h"
+#include "model/jet.h"
 
-#define NV 5   /* local variables of a rod's outputs */
+#define NV TLDR_JET_NV /* local variables of a rod's outputs: (theta, theta_dot, l_i, ldot_i, lambda_i) */
 #define NOUT 4 /* outputs per rod: vn, land, clear, hover */
 
 typedef struct approach_data {
@@ -17,29 +18,11 @@ typedef struct approach_data {
     char names[NOUT * TLDR_CONSISTENT_MAX_RODS][24];
 } approach_data;
 
-/* A function of rod i's local variables v = (theta, theta_dot, l_i, ldot_i, lambda_i): value, gradient, Hessian. */
-typedef struct jet {
-    double v, g[NV], H[NV][NV];
-} jet;
-
-/* a b, by the product rule */
-static jet jet_mul(const jet *a, const jet *b)
-{
-    jet o;
-    o.v = a->v * b->v;
-    for (int i = 0; i < NV; i++) {
-        o.g[i] = a->v * b->g[i] + b->v * a->g[i];
-        for (int j = 0; j < NV; j++)
-            o.H[i][j] = a->v * b->H[i][j] + b->v * a->H[i][j] + a->g[i] * b->g[j] + b->g[i] * a->g[j];
-    }
-    return o;
-}
-
 /* hover_i = (1 - exp(-l_i / l_s)) exp(-(gap_i / g_h)^2) exp(-lambda_i / hover_force). The gap enters squared so the
  * output stays below 1 at the infeasible iterates where gap_i < 0; l_i and lambda_i are >= 0 by their bounds. */
-static jet hover(const approach_data *d, const double *x, const double *u, int i, const jet *gap)
+static tldr_jet hover(const approach_data *d, const double *x, const double *u, int i, const tldr_jet *gap)
 {
-    jet a = {0}, b = {0}, c = {0};
+    tldr_jet a = {0}, b = {0}, c = {0};
     const double e = exp(-x[tldr_consistent_ix_l(d->K, i)] / TLDR_TIP_CLEAR_LENGTH_M);
     a.v = 1.0 - e;
     a.g[2] = e / TLDR_TIP_CLEAR_LENGTH_M;
@@ -57,12 +40,12 @@ static jet hover(const approach_data *d, const double *x, const double *u, int i
     c.v = exp(-u[tldr_consistent_iu_lambda(d->K, i)] / d->hover_force);
     c.g[4] = -c.v / d->hover_force;
     c.H[4][4] = c.v / (d->hover_force * d->hover_force);
-    const jet ab = jet_mul(&a, &b);
-    return jet_mul(&ab, &c);
+    const tldr_jet ab = tldr_jet_mul(&a, &b);
+    return tldr_jet_mul(&ab, &c);
 }
 
 /* gap_i and its rate d gap_i / dt as jets. */
-static void gap_jets(const approach_data *d, const double *x, int i, jet *gap, jet *rate)
+static void gap_jets(const approach_data *d, const double *x, int i, tldr_jet *gap, tldr_jet *rate)
 {
     const double th = x[0], thd = x[1], l = x[tldr_consistent_ix_l(d->K, i)], ld = x[tldr_consistent_ix_ldot(d->K, i)];
     const double z = th + d->phase + TLDR_TWO_PI * i / d->K, s = sin(z), c = cos(z), rho = d->r + l;
@@ -97,9 +80,9 @@ static void gap_jets(const approach_data *d, const double *x, int i, jet *gap, j
 }
 
 /* Output k (0: vn_i, 1: land_i, 2: clear_i, 3: hover_i) of rod i as a jet. */
-static jet output(const approach_data *d, const double *x, const double *u, int i, int k)
+static tldr_jet output(const approach_data *d, const double *x, const double *u, int i, int k)
 {
-    jet gap, rate;
+    tldr_jet gap, rate;
     gap_jets(d, x, i, &gap, &rate);
     if (k == 0) return rate;
     if (k == 3) return hover(d, x, u, i, &gap);
@@ -110,7 +93,7 @@ static jet output(const approach_data *d, const double *x, const double *u, int 
         gap.H[2][2] += d->clearance * e / (TLDR_TIP_CLEAR_LENGTH_M * TLDR_TIP_CLEAR_LENGTH_M);
         return gap;
     }
-    jet o = rate;
+    tldr_jet o = rate;
     o.v += d->v_touch + gap.v / d->tau;
     for (int a = 0; a < NV; a++) {
         o.g[a] += gap.g[a] / d->tau;
@@ -160,7 +143,7 @@ static tldr_status jac(const tldr_model *m, const double *x, const double *u, do
         for (int k = 0; k < NOUT; k++) {
             double *row = J + (size_t)(ny + k * d->K + i) * nz;
             memset(row, 0, sizeof(double) * (size_t)nz);
-            const jet o = output(d, x, u, i, k);
+            const tldr_jet o = output(d, x, u, i, k);
             for (int a = 0; a < NV; a++) row[column(d, i, a)] = o.g[a];
         }
     return TLDR_OK;
@@ -178,7 +161,7 @@ static tldr_status hess(const tldr_model *m, const double *x, const double *u, c
         for (int k = 0; k < NOUT; k++) {
             const double wi = w[ny + k * d->K + i];
             if (wi == 0) continue;
-            const jet o = output(d, x, u, i, k);
+            const tldr_jet o = output(d, x, u, i, k);
             for (int a = 0; a < NV; a++)
                 for (int b = 0; b < NV; b++) H[(size_t)column(d, i, a) * nz + column(d, i, b)] += wi * o.H[a][b];
         }

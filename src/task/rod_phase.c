@@ -106,7 +106,8 @@ tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr
     *top = tldr_task_keep(t, &made, err);
     if (!*top) return err ? err->code : TLDR_ERR_INVALID;
     if (step) {
-        if ((st = tldr_step_clearance_create(&made, *top, cp, mode, 1e-3, err)) != TLDR_OK) return st;
+        if ((st = tldr_step_clearance_create(&made, *top, cp, mode, 1e-3, p->limits.touchdown_time_s,
+                                              p->limits.touchdown_speed_mps, err)) != TLDR_OK) return st;
         if (!(*top = tldr_task_keep(t, &made, err))) return err ? err->code : TLDR_ERR_INVALID;
     }
     /* an idle tip pushes less than a small share of the weight (the hover output, penalised by the objective) */
@@ -121,10 +122,13 @@ tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr
 void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m)
 {
     for (int i = 0; i < cp->K; i++) {
-        int c = tldr_task_out(m, "step_clear_%d", i);
+        int c = tldr_task_out(m, "step_clear_%d", i), land = tldr_task_out(m, "step_land_%d", i);
         if (c < 0) continue;
         ph->c_lo[c] = 0.0;
         ph->c_scale[c] = cp->r;
+        if (land < 0) continue;
+        ph->c_lo[land] = 0.0;
+        ph->c_scale[land] = cp->v_max;
     }
 }
 

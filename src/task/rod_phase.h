@@ -25,7 +25,8 @@ void tldr_rod_params_of(const tldr_problem *p, tldr_consistent_params *cp);
 tldr_status tldr_rod_model_stack(tldr_task *t, const tldr_problem *p, const tldr_consistent_params *cp,
                                  tldr_support_mode mode, int step, const tldr_model **top, tldr_error *err);
 
-/* Climbs: every step_clear_i >= 0 in the phase (no tip inside the step). */
+/* Climbs: every step_clear_i >= 0 (no tip inside the step) and step_land_i >= 0 (tips near the step slow down) in
+ * the phase. */
 void tldr_rod_step_guard_bounds(const tldr_consistent_params *cp, tldr_phase *ph, const tldr_model *m);
 
 /* Rod bounds and contact constraints of phase `phase` (ph uses `m`): stroke, speed, acceleration and force limits,

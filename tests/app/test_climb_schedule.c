@@ -192,10 +192,10 @@ static void check_solve(const tldr_problem *p)
            "ends on the top (phi = %.2e rad) with the centre of mass beyond the edge (x_cm - x_e = %.3g m)", phi_end,
            xcm - cp->x_e);
     check_end_front_rods(&rep);
-    /* measured: 3.57914230 s in 121 iterations (3.57264569 s without the between-points back-off of the force
-     * ceiling and the edge cones, 3.50795514 s without the push-start cap either; the contact-implicit obstacle.yaml:
-     * 3.69157178 s) */
-    tap_ok(fabs(s->objective - 3.57914230) < 1e-5 * 3.57914230, "objective %.9f s (measured 3.57914230 s)",
+    /* measured: 3.57914698 s in 117 iterations with the soft approach to the step (3.57914230 s in 121 before it,
+     * 3.57264569 s without the between-points back-off of the force ceiling and the edge cones, 3.50795514 s without
+     * the push-start cap either; the contact-implicit obstacle.yaml: 3.69157178 s) */
+    tap_ok(fabs(s->objective - 3.57914698) < 1e-5 * 3.57914698, "objective %.9f s (measured 3.57914698 s)",
            s->objective);
     solved_free(&rep);
 
