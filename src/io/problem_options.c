@@ -40,6 +40,12 @@ static tldr_status collect(const pv_ctx *c, const yt_node *map, const char *sect
                            "%s.%s %s", section, path, v->kind == YT_SCALAR ? "has no value" : "must be a single value");
         if (!v->plain) return pv_fail(c, v->line, v->col, "%s.%s: quoted values are not accepted (got \"%s\")", section,
                                       path, v->text);
+        /* the value is printed back as it was read (tldr_problem_print): a plain scalar that runs over several
+         * lines is read with its line breaks, which would print as another key */
+        for (size_t j = 0; j < v->len; j++)
+            if (((unsigned char)v->text[j] < 0x20 && v->text[j] != '\t') || v->text[j] == 0x7F)
+                return pv_fail(c, v->line, v->col, "%s.%s: a value must be one line of text (got a line break or "
+                               "control character 0x%02X in it)", section, path, (unsigned)(unsigned char)v->text[j]);
         if (out->n == TLDR_MAX_OPTIONS)
             return pv_fail(c, k->line, k->col, "%s: more than %d keys", section, TLDR_MAX_OPTIONS);
         if (strlen(path) >= sizeof out->item[0].key || v->len >= sizeof out->item[0].value)
