@@ -139,6 +139,22 @@ static tldr_jet land_jet(const clear_data *d, const double *x, int i)
     return o;
 }
 
+/* step_land_i's value and gradient in (theta, theta_dot, l_i, ldot_i) from the clearance's own gradient g and
+ * Hessian H in (theta, l_i), whose rate is g . (theta_dot, ldot_i): what eval and jac need, without the jets'
+ * Hessians (hess differentiates land_jet; tests/model/test_step_clearance.c checks it against differences of jac). */
+static double land_value(const clear_data *d, const double *x, int i, double s, const double g[2], const double H[3],
+                         double grad[4])
+{
+    const double thd = x[1], ld = x[tldr_consistent_ix_ldot(d->K, i)];
+    const double e = exp(-x[tldr_consistent_ix_l(d->K, i)] / TLDR_STEP_CLEAR_EXTENDED_M), gate = 1.0 - e;
+    const double rate = g[0] * thd + g[1] * ld;
+    grad[0] = gate * (H[0] * thd + H[1] * ld) + g[0] / d->tau;
+    grad[1] = gate * g[0];
+    grad[2] = e / TLDR_STEP_CLEAR_EXTENDED_M * rate + gate * (H[1] * thd + H[2] * ld) + g[1] / d->tau;
+    grad[3] = gate * g[1];
+    return gate * rate + 2.0 * d->v_touch + s / d->tau;
+}
+
 /* Column in z of rod i's local variable a (theta, theta_dot, l_i, ldot_i). */
 static int column(const clear_data *d, int i, int a)
 {
@@ -160,10 +176,11 @@ static tldr_status eval(const tldr_model *m, const double *x, const double *u, d
     const tldr_model *in = d->inner;
     tldr_status st = in->ops->eval(in, x, u, y, err);
     if (st != TLDR_OK) return st;
-    double g[2], H[3];
+    double g[2], H[3], grad[4];
     for (int i = 0; i < d->K; i++) {
-        y[tldr_model_ny(in) + i] = clearance(d, x, i, g, H);
-        y[tldr_model_ny(in) + d->K + i] = land_jet(d, x, i).v;
+        const double c = clearance(d, x, i, g, H);
+        y[tldr_model_ny(in) + i] = c;
+        y[tldr_model_ny(in) + d->K + i] = land_value(d, x, i, c, g, H, grad);
     }
     return TLDR_OK;
 }
@@ -175,17 +192,17 @@ static tldr_status jac(const tldr_model *m, const double *x, const double *u, do
     const int nz = tldr_model_nz(in), ny = tldr_model_ny(in);
     tldr_status st = in->ops->jac(in, x, u, J, err);
     if (st != TLDR_OK) return st;
-    double g[2], H[3];
+    double g[2], H[3], grad[4];
     for (int i = 0; i < d->K; i++) {
         double *row = J + (size_t)(ny + i) * nz;
         memset(row, 0, sizeof(double) * (size_t)nz);
-        clearance(d, x, i, g, H);
+        const double c = clearance(d, x, i, g, H);
         row[0] = g[0];
         row[tldr_consistent_ix_l(d->K, i)] = g[1];
         row = J + (size_t)(ny + d->K + i) * nz;
         memset(row, 0, sizeof(double) * (size_t)nz);
-        const tldr_jet o = land_jet(d, x, i);
-        for (int a = 0; a < 4; a++) row[column(d, i, a)] = o.g[a];
+        land_value(d, x, i, c, g, H, grad);
+        for (int a = 0; a < 4; a++) row[column(d, i, a)] = grad[a];
     }
     return TLDR_OK;
 }

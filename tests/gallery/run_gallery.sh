@@ -104,7 +104,7 @@ while read -r name g rods stroke ratio factor speed accel expect rest; do
             ok $replayed "$name: the plant's replay verifies it (${verdict:-no verdict})"
         fi
         echo "# $name: ${line#*: } | between the points $between of scale | plant: $verdict"
-        nsolved=$((nsolved + 1))
+        [ $rc -eq 0 ] && nsolved=$((nsolved + 1))
         [ "$verdict" = verified ] && nverified=$((nverified + 1))
         ;;
     refused)
